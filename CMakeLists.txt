@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(footfall VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Quadruped footstep planning on uneven terrain with a TD(0)-learned value")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FOOTFALL_BUILD_TESTS "Build the GoogleTest suites and register them with ctest" ON)
+option(FOOTFALL_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
+option(FOOTFALL_WERROR "Treat compiler warnings as errors" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+
+include(GNUInstallDirs)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# Warnings for project code only (third-party headers are included as SYSTEM).
+add_library(footfall_warnings INTERFACE)
+target_compile_options(footfall_warnings INTERFACE -Wall -Wextra -Wpedantic
+                       $<$<BOOL:${FOOTFALL_WERROR}>:-Werror>)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_subdirectory(lib)
+add_subdirectory(terrain)
+add_subdirectory(planners)
+add_subdirectory(bindings)
+
+if(FOOTFALL_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+
+if(FOOTFALL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,46 @@
+#pragma once
+/// @file
+/// The one exception type footfall throws for bad input, and the checking macro
+/// that puts the offending values into its message.
+
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace footfall {
+
+/// Bad input: a file, a config value or a request that footfall cannot use.
+/// The message names the input and what is wrong with it.
+class Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+namespace detail {
+
+/// Splits "a, b, c" (the stringised macro arguments) at top-level commas.
+std::string_view next_name(std::string_view& names);
+
+template <typename... Values>
+[[noreturn]] void check_failed(const char* condition, std::string_view names,
+                               const Values&... values) {
+  std::ostringstream out;
+  out.precision(17);
+  out << "check failed: " << condition << " (";
+  bool first = true;
+  ((out << (first ? "" : ", ") << next_name(names) << " = " << values, first = false), ...);
+  out << ")";
+  throw Error(out.str());
+}
+
+}  // namespace detail
+}  // namespace footfall
+
+/// Throws footfall::Error when `cond` is false, naming the condition and the
+/// values of the listed expressions: FOOTFALL_CHECK(cell_m > 0, cell_m).
+#define FOOTFALL_CHECK(cond, ...)                                                 \
+  do {                                                                            \
+    if (!(cond)) [[unlikely]]                                                     \
+      ::footfall::detail::check_failed(#cond, #__VA_ARGS__, __VA_ARGS__);         \
+  } while (false)

@@ -1,0 +1,56 @@
+#pragma once
+/// @file
+/// State features φ(s) (report §3.2.1, DESIGN.md §2), by named, versioned set.
+
+#include <Eigen/Core>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "footfall/learning/state.hpp"
+
+namespace footfall {
+
+/// Named feature sets.
+enum class FeatureSet : std::uint8_t {
+  kSeed35,  ///< "seed35": the report's 35 features, in its order
+  kSeed23,  ///< "seed23": seed35 without the 12 joint angles
+};
+
+std::string_view to_string(FeatureSet set);
+/// @throws Error naming the unknown set.
+FeatureSet feature_set_from_string(std::string_view name);
+std::span<const std::string_view> feature_set_names();
+
+/// Largest feature dimension, so feature vectors live on the stack.
+inline constexpr int kMaxFeatures = 64;
+using FeatureVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxFeatures, 1>;
+
+/// Number of features in `set`.
+int feature_dimension(FeatureSet set);
+
+/// What a feature measures, so that scaling can pick its unit.
+enum class FeatureKind : std::uint8_t {
+  kOrientation,  ///< 1 − cos(angle)
+  kPathDistance, ///< e1 [m]
+  kPathAngle,    ///< e2 [rad]
+  kPosition,     ///< foot coordinate in the body frame [m]
+  kJointAngle,   ///< [rad]
+  kArea,         ///< support-triangle area [m²]
+  kHeight,       ///< COM height above the mean foot height [m]
+  kOneHot,       ///< which leg lifts next
+};
+
+/// Name ("foot_LF_x") and kind of feature `i` of `set`.
+std::string feature_name(FeatureSet set, int i);
+FeatureKind feature_kind(FeatureSet set, int i);
+
+/// Raw (unscaled) φ(s) of `set`, written into `out` (resized, no heap).
+///  0–2  1 − cos(roll), 1 − cos(pitch), 1 − cos(yaw error)
+///  3–4  e1, e2
+///  5–16 feet x, y, z of legs 1–4 (LF, RF, LH, RH) in the body frame
+/// 17–28 joint angles of legs 1–4 (abduction, flexion, knee)  [seed35 only]
+///  then support-triangle area, COM height, one-hot of the next leg (1–4).
+void compute_features(FeatureSet set, const State& s, FeatureVector& out);
+
+}  // namespace footfall

@@ -1,0 +1,31 @@
+#pragma once
+/// @file
+/// The greedy (and ε-greedy) policy over the grid's afterstates.
+
+#include "footfall/learning/scorer.hpp"
+#include "footfall/learning/step_model.hpp"
+#include "footfall/model/rng.hpp"
+
+namespace footfall {
+
+struct PolicyOptions {
+  double epsilon{0.0};           ///< probability of a uniform feasible action
+  double tie_tolerance{1e-12};   ///< scores this close tie; the RNG breaks ties
+};
+
+/// What the policy chose.
+struct Choice {
+  int action{-1};       ///< −1 when no action is feasible (Stuck)
+  int feasible{0};      ///< feasible actions seen
+  bool explored{false}; ///< chosen uniformly (ε) rather than greedily
+  double score{0.0};
+};
+
+/// Scores every feasible action from `s` and writes the chosen one's
+/// transition into `chosen`; `scratch` is working space. One uniform draw is
+/// made for ε (always, so streams do not depend on ε), plus draws for ties.
+Choice choose_action(const StepModel& model, const State& s, const Scorer& scorer,
+                     const PolicyOptions& options, Rng& rng, Transition& chosen,
+                     Transition& scratch);
+
+}  // namespace footfall

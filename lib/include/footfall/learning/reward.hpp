@@ -1,0 +1,29 @@
+#pragma once
+/// @file
+/// The reward r = r_s + r_e (report §3.2.3, DESIGN.md §2).
+
+#include "footfall/learning/state.hpp"
+
+namespace footfall {
+
+struct RewardOptions {
+  double fall_reward{-100.0};   ///< r_s on a fall
+  double stuck_reward{-100.0};  ///< reward when no feasible action is left
+  double fall_epsilon_m{0.0};   ///< a state with S_m < −ε is a fall
+};
+
+/// True when `s` is a fall: degenerate support or margin below −ε.
+inline bool is_fall(const State& s, const RewardOptions& o) {
+  return !is_stable(s.support, o.fall_epsilon_m);
+}
+
+/// r_e = −|e1 + e2| (both unsigned, so −(e1 + e2)).
+inline double direction_reward(const State& s) { return -(s.e1_m + s.e2_rad); }
+
+/// r_s + r_e: the margin when stable, the fall constant otherwise, plus r_e.
+inline double step_reward(const State& s, const RewardOptions& o) {
+  const double r_s = is_fall(s, o) ? o.fall_reward : s.support.margin_m;
+  return r_s + direction_reward(s);
+}
+
+}  // namespace footfall

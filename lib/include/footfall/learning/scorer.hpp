@@ -1,0 +1,94 @@
+#pragma once
+/// @file
+/// Scorers rank afterstates: the learned value, a hand-tuned footstep cost,
+/// and floors (reward only, random). Public functions are non-virtual; the
+/// hooks are protected.
+
+#include <memory>
+#include <span>
+#include <string_view>
+
+#include "footfall/learning/step_model.hpp"
+#include "footfall/learning/value_function.hpp"
+
+namespace footfall {
+
+/// Ranks the afterstates of the feasible actions from one state.
+class Scorer {
+ public:
+  virtual ~Scorer() = default;
+  /// Higher is better. `from` is the state before the step, `t` one feasible action's result.
+  double score(const State& from, const Transition& t) const { return do_score(from, t); }
+  /// The scorer's name as used on the command line ("learned", "hand", ...).
+  std::string_view name() const { return do_name(); }
+
+ protected:
+  virtual double do_score(const State& from, const Transition& t) const = 0;
+  virtual std::string_view do_name() const = 0;
+};
+
+/// How a learned value turns into a choice.
+enum class PolicyTarget : std::uint8_t {
+  kAfterstate,  ///< "afterstate": argmax r(s,a) + γ·V̂(s') (terminal V̂ = 0)
+  kValueOnly,   ///< "value-only": the report's argmax V̂(s')
+};
+std::string_view to_string(PolicyTarget target);
+/// @throws Error naming the unknown target.
+PolicyTarget policy_target_from_string(std::string_view name);
+
+/// The TD(0)-learned value. Holds a reference: the value must outlive it.
+class LearnedScorer final : public Scorer {
+ public:
+  LearnedScorer(const ValueFunction& value, double gamma, PolicyTarget target);
+
+ protected:
+  double do_score(const State& from, const Transition& t) const override;
+  std::string_view do_name() const override { return "learned"; }
+
+ private:
+  const ValueFunction& value_;
+  double gamma_;
+  PolicyTarget target_;
+};
+
+/// W = 0: the immediate reward only (no learning).
+class ZeroScorer final : public Scorer {
+ protected:
+  double do_score(const State& from, const Transition& t) const override;
+  std::string_view do_name() const override { return "zero"; }
+};
+
+/// The weights of the hand-tuned footstep cost (higher score is better).
+struct HandTunedWeights {
+  double margin{10.0};      ///< per metre of stability margin of the next triangle
+  double progress{2.0};     ///< per metre of COM progress along the path
+  double direction{1.0};    ///< per unit of e1 [m] + e2 [rad]
+  double stance{3.0};       ///< per metre of mean foot distance from under its hip
+  double fall{-100.0};      ///< added on a fall
+};
+
+/// A classic engineered footstep cost: margin, progress, direction errors and
+/// a stance term (each foot's horizontal distance from under its hip), which
+/// keeps a progress-seeking scorer from outrunning its reach.
+class HandTunedScorer final : public Scorer {
+ public:
+  HandTunedScorer(const RobotModel& robot, HandTunedWeights weights = {});
+
+ protected:
+  double do_score(const State& from, const Transition& t) const override;
+  std::string_view do_name() const override { return "hand"; }
+
+ private:
+  RobotModel robot_;
+  HandTunedWeights w_;
+};
+
+/// Every feasible action scores the same: the policy's seeded tie-break
+/// then picks uniformly among them.
+class RandomScorer final : public Scorer {
+ protected:
+  double do_score(const State&, const Transition&) const override { return 0.0; }
+  std::string_view do_name() const override { return "random"; }
+};
+
+}  // namespace footfall

@@ -1,0 +1,40 @@
+#pragma once
+/// @file
+/// A state of the walk with everything the features, reward and scorers read,
+/// computed once when the state is made.
+
+#include <Eigen/Core>
+#include <array>
+#include <optional>
+
+#include "footfall/model/leg_kinematics.hpp"
+#include "footfall/model/reference_path.hpp"
+#include "footfall/model/stance.hpp"
+#include "footfall/stability/support_polygon.hpp"
+
+namespace footfall {
+
+/// A stance after the COM shift, with its derived quantities.
+struct State {
+  Stance stance{};                       ///< stance.next_leg lifts next
+  Eigen::Matrix3d R_WB{Eigen::Matrix3d::Identity()};  ///< body orientation
+  std::array<JointAngles, 4> q{};        ///< joint angles of each leg at this pose
+  Support support{};                     ///< triangle of next_leg, seen from the COM
+  PathProjection path{};                 ///< the COM against the reference path
+  double yaw_error_rad{0.0};             ///< body yaw − path tangent, wrapped to (−π, π]
+  double e1_m{0.0};                      ///< |distance of the COM from the path| (report e1)
+  double e2_rad{0.0};                    ///< |yaw error| (report e2)
+};
+
+/// Builds the state of `stance` against `path`; nothing when a leg is out of reach.
+std::optional<State> make_state(const RobotModel& robot, const ReferencePath& path,
+                                const Stance& stance);
+
+/// Same, writing into `out` (no allocation); false when a leg is out of reach.
+bool make_state_into(const RobotModel& robot, const ReferencePath& path, const Stance& stance,
+                     State& out);
+
+/// R = Rz(yaw)·Ry(pitch)·Rx(roll), built from sines and cosines.
+Eigen::Matrix3d rotation_rpy(double roll_rad, double pitch_rad, double yaw_rad);
+
+}  // namespace footfall

@@ -1,0 +1,79 @@
+#pragma once
+/// @file
+/// The environment's dynamics (report §3.2.4): place the lifted foot, shift
+/// the COM by the rule, move on to the next leg.
+
+#include <Eigen/Core>
+
+#include "footfall/learning/reward.hpp"
+#include "footfall/learning/state.hpp"
+#include "footfall/model/action_grid.hpp"
+#include "footfall/model/reference_path.hpp"
+#include "footfall/model/robot_model.hpp"
+#include "footfall/stability/com_rule.hpp"
+
+namespace footfall {
+
+/// Everything that defines the walk's dynamics.
+struct StepModelConfig {
+  RobotModel robot{};
+  ActionGrid grid{};
+  ComRule com_rule{ComRule::kIncentre};
+  ComRuleOptions com{};
+  RewardOptions reward{};
+  /// The crawl 1-4-2-3 is cyclic; it starts at a hind leg (LH, then LF, RH,
+  /// RF) so that a forward COM shift, as the `fixed` rule makes, starts inside
+  /// the first support triangle. Starting at LF puts a forward-shifted COM
+  /// outside it: a fall before the first step.
+  Leg first_leg{Leg::kLH};
+};
+
+/// How one action ended.
+enum class StepOutcome : std::uint8_t {
+  kStable,      ///< the next state is stable
+  kFall,        ///< the next state's margin is below −ε (terminal)
+  kInfeasible,  ///< the target is out of reach (masked; no next state)
+};
+
+/// The result of one action.
+struct Transition {
+  State next{};
+  double reward{0.0};
+  StepOutcome outcome{StepOutcome::kInfeasible};
+  bool com_fell_back{false};  ///< the rule's target was out of reach; a nearer point was used
+  int action{-1};
+};
+
+/// The step transition on flat ground. Const and reentrant.
+class StepModel {
+ public:
+  /// @throws Error when the robot, grid or options are invalid.
+  StepModel(StepModelConfig config, ReferencePath path);
+
+  /// Feet under the hips of a body at (x, y, yaw) on the ground, then the COM
+  /// rule applied once (never the stance centre: the first triangle's
+  /// diagonal passes through it). @throws Error if the robot cannot stand there.
+  Transition start(const Eigen::Vector2d& p_W_xy, double yaw_rad) const;
+  /// The start at the path's first point, facing along it.
+  Transition start() const;
+
+  /// Takes action `a` from `s` and writes the result into `out` (no allocation).
+  StepOutcome step(const State& s, int a, Transition& out) const;
+
+  const StepModelConfig& config() const { return config_; }
+  const ReferencePath& path() const { return path_; }
+  int action_count() const { return config_.grid.size(); }
+
+ private:
+  /// Moves the COM of `out.next` from `from_xy` toward the rule's target,
+  /// falling back along the shift when the target is out of reach.
+  bool shift_com(const std::array<Eigen::Vector3d, 4>& feet, Leg next_leg,
+                 const Eigen::Vector2d& from_xy, Transition& out) const;
+  bool place_body(const std::array<Eigen::Vector3d, 4>& feet, Leg next_leg,
+                  const Eigen::Vector2d& com_xy, State& out) const;
+
+  StepModelConfig config_;
+  ReferencePath path_;
+};
+
+}  // namespace footfall

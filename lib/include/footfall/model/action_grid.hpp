@@ -1,0 +1,46 @@
+#pragma once
+/// @file
+/// The grid of foot placements an action indexes (report §3.2.2, eqs. 2–3).
+
+#include <Eigen/Core>
+#include <span>
+#include <string_view>
+
+namespace footfall {
+
+/// A grid of `columns` × `rows` foot offsets in the body frame of the stance
+/// before the step. footfall writes x forward (the report's a_y) and y left
+/// (the report's a_x):
+///   dx = (⌊a / columns⌋ + first_row) · cell_m,
+///   dy = ((a mod columns) − ⌊columns / 2⌋) · cell_m.
+/// The report's grid (`seed70`) is 5 × 14 with first_row = 1: no zero or
+/// backward step. A grid with first_row ≤ 0 lets a foot stay or step back.
+struct ActionGrid {
+  int columns{5};
+  int rows{14};
+  int first_row{1};
+  double cell_m{0.02};
+
+  /// Number of actions, columns · rows.
+  int size() const { return columns * rows; }
+  /// Offset (dx forward, dy left) of action `a` in the body frame [m].
+  /// @throws Error when `a` is outside 0..size()−1.
+  Eigen::Vector2d offset_B(int a) const;
+  /// Same as offset_B without the range check, for the step loop.
+  Eigen::Vector2d offset_B_unchecked(int a) const {
+    return {(a / columns + first_row) * cell_m, (a % columns - columns / 2) * cell_m};
+  }
+  /// @throws Error when a dimension is not positive or the cell not finite.
+  void validate() const;
+};
+
+/// Largest grid footfall accepts (columns · rows), so step-loop buffers are fixed.
+inline constexpr int kMaxActions = 256;
+
+/// A grid by name with the given cell: "seed70" (5 × 14, first row 1) or
+/// "seed70-zero" (5 × 14, first row 0: the foot may stay where it is).
+/// @throws Error for an unknown name.
+ActionGrid action_grid_preset(std::string_view name, double cell_m);
+std::span<const std::string_view> action_grid_names();
+
+}  // namespace footfall

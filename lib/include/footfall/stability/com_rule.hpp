@@ -1,0 +1,37 @@
+#pragma once
+/// @file
+/// Where the COM moves between steps, with all four feet down (DESIGN.md §2).
+
+#include <Eigen/Core>
+#include <array>
+#include <span>
+#include <string_view>
+
+#include "footfall/model/leg.hpp"
+
+namespace footfall {
+
+/// COM shift rules, selectable by name.
+enum class ComRule : std::uint8_t {
+  kFixed,     ///< "fixed": the report's +1 cm forward along the heading each step
+  kCentroid,  ///< "centroid": to the centroid of the next support triangle
+  kIncentre,  ///< "incentre": to the incentre of the next support triangle
+};
+
+std::string_view to_string(ComRule rule);
+/// @throws Error naming the unknown rule and the known ones.
+ComRule com_rule_from_string(std::string_view name);
+std::span<const std::string_view> com_rule_names();
+
+struct ComRuleOptions {
+  double fixed_step_m{0.01};  ///< forward shift of the `fixed` rule [m]
+};
+
+/// The point (x-y in W) a rule moves the COM to, before any reach fallback.
+/// @param p_WF feet after the foot has landed; @param next_leg the leg that lifts
+/// next; @param com_xy current COM; @param yaw_rad body heading.
+Eigen::Vector2d com_target(ComRule rule, const std::array<Eigen::Vector3d, 4>& p_WF, Leg next_leg,
+                           const Eigen::Vector2d& com_xy, double yaw_rad,
+                           const ComRuleOptions& options);
+
+}  // namespace footfall

@@ -1,0 +1,55 @@
+#include "footfall/learning/scorer.hpp"
+
+#include <array>
+#include <string>
+
+#include "footfall/error.hpp"
+
+namespace footfall {
+
+namespace {
+constexpr std::array<std::string_view, 2> kTargetNames{"afterstate", "value-only"};
+}
+
+std::string_view to_string(PolicyTarget target) {
+  return kTargetNames[static_cast<std::size_t>(target)];
+}
+
+PolicyTarget policy_target_from_string(std::string_view name) {
+  for (std::size_t i = 0; i < kTargetNames.size(); ++i)
+    if (name == kTargetNames[i]) return static_cast<PolicyTarget>(i);
+  throw Error("unknown policy target '" + std::string(name) +
+              "' (expected afterstate or value-only)");
+}
+
+LearnedScorer::LearnedScorer(const ValueFunction& value, double gamma, PolicyTarget target)
+    : value_(value), gamma_(gamma), target_(target) {
+  FOOTFALL_CHECK(gamma >= 0.0 && gamma <= 1.0, gamma);
+}
+
+double LearnedScorer::do_score(const State& /*from*/, const Transition& t) const {
+  if (target_ == PolicyTarget::kValueOnly) return value_.value(t.next);
+  if (t.outcome == StepOutcome::kFall) return t.reward;
+  return t.reward + gamma_ * value_.value(t.next);
+}
+
+double ZeroScorer::do_score(const State& /*from*/, const Transition& t) const { return t.reward; }
+
+HandTunedScorer::HandTunedScorer(const RobotModel& robot, HandTunedWeights weights)
+    : robot_(robot), w_(weights) {}
+
+double HandTunedScorer::do_score(const State& from, const Transition& t) const {
+  const State& s = t.next;
+  double stance = 0.0;
+  for (Leg leg : kLegs) {
+    const Eigen::Vector3d p_BF = s.R_WB.transpose() * (s.stance.foot(leg) - s.stance.body.p_WB);
+    stance += 0.25 * (p_BF.head<2>() - robot_.hip_B(leg)).norm();
+  }
+  const double progress = s.path.arclength_m - from.path.arclength_m;
+  double score = w_.margin * s.support.margin_m + w_.progress * progress -
+                 w_.direction * (s.e1_m + s.e2_rad) - w_.stance * stance;
+  if (t.outcome == StepOutcome::kFall) score += w_.fall;
+  return score;
+}
+
+}  // namespace footfall

@@ -1,0 +1,98 @@
+#include "footfall/learning/step_model.hpp"
+
+#include <cmath>
+
+#include "footfall/error.hpp"
+
+namespace footfall {
+
+namespace {
+constexpr int kFallbackIterations = 12;  // bisection along the shift: 2^-12 of it
+}
+
+StepModel::StepModel(StepModelConfig config, ReferencePath path)
+    : config_(std::move(config)), path_(std::move(path)) {
+  config_.robot.validate();
+  config_.grid.validate();
+  FOOTFALL_CHECK(std::isfinite(config_.com.fixed_step_m), config_.com.fixed_step_m);
+  FOOTFALL_CHECK(std::isfinite(config_.reward.fall_reward) &&
+                     std::isfinite(config_.reward.stuck_reward) &&
+                     std::isfinite(config_.reward.fall_epsilon_m) &&
+                     config_.reward.fall_epsilon_m >= 0.0,
+                 config_.reward.fall_reward, config_.reward.stuck_reward,
+                 config_.reward.fall_epsilon_m);
+}
+
+bool StepModel::place_body(const std::array<Eigen::Vector3d, 4>& feet, Leg next_leg,
+                           const Eigen::Vector2d& com_xy, State& out) const {
+  Stance stance;
+  stance.p_WF = feet;
+  stance.body = body_following_feet(config_.robot, feet, com_xy);
+  stance.next_leg = next_leg;
+  return make_state_into(config_.robot, path_, stance, out);
+}
+
+bool StepModel::shift_com(const std::array<Eigen::Vector3d, 4>& feet, Leg next_leg,
+                          const Eigen::Vector2d& from_xy, Transition& out) const {
+  const double yaw = body_following_feet(config_.robot, feet, from_xy).yaw_rad;
+  const Eigen::Vector2d target =
+      com_target(config_.com_rule, feet, next_leg, from_xy, yaw, config_.com);
+  out.com_fell_back = false;
+  if (place_body(feet, next_leg, target, out.next)) return true;
+  // Fallback: the reachable point nearest the target along the shift.
+  if (!place_body(feet, next_leg, from_xy, out.next)) return false;
+  double lo = 0.0, hi = 1.0;
+  for (int i = 0; i < kFallbackIterations; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    if (place_body(feet, next_leg, from_xy + mid * (target - from_xy), out.next)) {
+      lo = mid;
+    } else {
+      hi = mid;
+    }
+  }
+  out.com_fell_back = true;
+  return place_body(feet, next_leg, from_xy + lo * (target - from_xy), out.next);
+}
+
+Transition StepModel::start(const Eigen::Vector2d& p_W_xy, double yaw_rad) const {
+  const Stance nominal = nominal_stance(config_.robot, p_W_xy, yaw_rad, 0.0, config_.first_leg);
+  Transition t;
+  if (!shift_com(nominal.p_WF, config_.first_leg, p_W_xy, t))
+    throw Error("start pose: the robot cannot stand with its feet under its hips");
+  t.outcome = is_fall(t.next, config_.reward) ? StepOutcome::kFall : StepOutcome::kStable;
+  t.reward = step_reward(t.next, config_.reward);
+  return t;
+}
+
+Transition StepModel::start() const {
+  const auto& pts = path_.points();
+  const Eigen::Vector2d d = pts[1] - pts[0];
+  return start(pts[0], std::atan2(d.y(), d.x()));
+}
+
+StepOutcome StepModel::step(const State& s, int a, Transition& out) const {
+  out.action = a;
+  out.outcome = StepOutcome::kInfeasible;
+  const Leg leg = s.stance.next_leg;
+  const Eigen::Vector2d d_B = config_.grid.offset_B_unchecked(a);
+  const double yaw = s.stance.body.yaw_rad;
+  const double c = std::cos(yaw), sn = std::sin(yaw);
+  Eigen::Vector3d target = s.stance.foot(leg);
+  target.x() += c * d_B.x() - sn * d_B.y();
+  target.y() += sn * d_B.x() + c * d_B.y();
+
+  // The swing leg must reach its target from the body pose before the shift.
+  const Eigen::Vector2d h = config_.robot.hip_B(leg);
+  const Eigen::Vector3d p_WH = s.stance.body.p_WB + s.R_WB * Eigen::Vector3d(h.x(), h.y(), 0.0);
+  if (!leg_inverse(config_.robot, s.R_WB.transpose() * (target - p_WH))) return out.outcome;
+
+  std::array<Eigen::Vector3d, 4> feet = s.stance.p_WF;
+  feet[index(leg)] = target;
+  if (!shift_com(feet, next_in_sequence(leg), s.stance.body.p_WB.head<2>(), out))
+    return out.outcome;
+  out.outcome = is_fall(out.next, config_.reward) ? StepOutcome::kFall : StepOutcome::kStable;
+  out.reward = step_reward(out.next, config_.reward);
+  return out.outcome;
+}
+
+}  // namespace footfall

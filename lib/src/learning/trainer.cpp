@@ -1,0 +1,106 @@
+#include "footfall/learning/trainer.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "footfall/error.hpp"
+#include "footfall/learning/policy.hpp"
+
+namespace footfall {
+
+void TrainOptions::validate() const {
+  FOOTFALL_CHECK(std::isfinite(alpha) && alpha > 0.0, alpha);
+  FOOTFALL_CHECK(gamma >= 0.0 && gamma <= 1.0, gamma);
+  FOOTFALL_CHECK(epsilon >= 0.0 && epsilon <= 1.0, epsilon);
+  FOOTFALL_CHECK(trajectories >= 0, trajectories);
+  FOOTFALL_CHECK(max_transitions >= 0, max_transitions);
+  FOOTFALL_CHECK(step_cap > 0, step_cap);
+}
+
+namespace {
+
+constexpr double kDivergenceBound = 1e100;
+
+/// One episode's learning loop; returns false when training must stop
+/// (divergence or the transition budget).
+struct EpisodeRunner {
+  const StepModel& model;
+  const TrainOptions& options;
+  ValueFunction& value;
+  TrainResult& result;
+  Rng& rng;
+  Transition chosen{}, scratch{};
+  FeatureVector phi_s{}, phi_next{};
+  Eigen::VectorXd before{};  // last finite weights, kept to undo a diverging step
+
+  bool update(double delta) {
+    before = value.weights();
+    td0_update(value.weights(), phi_s, delta, options.alpha, options.update);
+    ++result.transitions;
+    if (!value.weights().allFinite() || value.weights().cwiseAbs().maxCoeff() > kDivergenceBound) {
+      value.weights() = before;
+      result.diverged = true;
+      return false;
+    }
+    return true;
+  }
+
+  bool budget_left() const {
+    return options.max_transitions == 0 || result.transitions < options.max_transitions;
+  }
+
+  /// Runs one episode; returns its stable steps, or −1 when training must stop.
+  int run() {
+    const LearnedScorer scorer(value, options.gamma, options.target);
+    const PolicyOptions policy{.epsilon = options.epsilon};
+    const Transition start = model.start();
+    if (start.outcome == StepOutcome::kFall) return 0;
+    State s = start.next;
+    value.features(s, phi_s);
+    for (int step = 0; step < options.step_cap; ++step) {
+      if (!budget_left()) return -1;
+      const Choice c = choose_action(model, s, scorer, policy, rng, chosen, scratch);
+      if (c.action < 0) {  // Stuck: terminal, with the stuck reward
+        return update(td_error(model.config().reward.stuck_reward, 0.0, value.value(phi_s),
+                               options.gamma, true)) ? step : -1;
+      }
+      const bool terminal = chosen.outcome == StepOutcome::kFall;
+      value.features(chosen.next, phi_next);
+      const double v_next = terminal ? 0.0 : value.value(phi_next);
+      if (!update(td_error(chosen.reward, v_next, value.value(phi_s), options.gamma, terminal)))
+        return -1;
+      if (terminal) return step;
+      s = chosen.next;
+      phi_s = phi_next;
+    }
+    return options.step_cap;  // cut by the cap: the last update bootstrapped
+  }
+};
+
+}  // namespace
+
+TrainResult train_td0(const StepModel& model, const TrainOptions& options, ValueFunction initial,
+                      const std::function<void(const TrainProgress&)>& on_episode) {
+  options.validate();
+  TrainResult result{std::move(initial), {}, 0, false};
+  Rng rng(options.seed);
+  EpisodeRunner runner{model, options, result.value, result, rng};
+  for (int ep = 0; ep < options.trajectories; ++ep) {
+    const int steps = runner.run();
+    result.episode_steps.push_back(steps < 0 ? 0 : steps);
+    if (on_episode)
+      on_episode(TrainProgress{ep + 1, options.trajectories, steps < 0 ? 0 : steps,
+                               result.transitions});
+    if (steps < 0) break;
+  }
+  return result;
+}
+
+TrainResult train_td0(const StepModel& model, const TrainOptions& options,
+                      const std::function<void(const TrainProgress&)>& on_episode) {
+  return train_td0(
+      model, options,
+      ValueFunction::zero(options.features, options.scaling, model.config().robot), on_episode);
+}
+
+}  // namespace footfall

@@ -1,0 +1,20 @@
+# footfall::planners — body-path prior over OMPL (private) and the footstep
+# planner API. OMPL exports no CMake target and its OMPL_LIBRARIES list names
+# Boost dev symlinks that Debian does not install; libompl.so already carries
+# its Boost libraries as DT_NEEDED, so only it is linked.
+find_package(ompl REQUIRED)
+list(GET OMPL_LIBRARIES 0 FOOTFALL_OMPL_CORE_LIBRARY)
+
+add_library(footfall_planners SHARED
+  src/ompl_info.cpp
+)
+add_library(footfall::planners ALIAS footfall_planners)
+set_target_properties(footfall_planners PROPERTIES OUTPUT_NAME footfall_planners
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+target_include_directories(footfall_planners PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(footfall_planners SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(footfall_planners
+  PUBLIC footfall::core
+  PRIVATE ${FOOTFALL_OMPL_CORE_LIBRARY} footfall_warnings)
