@@ -7,9 +7,11 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(footfall_core SHARED
   src/error.cpp
   src/io/atomic_file.cpp
+  src/io/json_fields.cpp
   src/learning/feature_scaling.cpp
   src/learning/features.cpp
   src/learning/policy.cpp
+  src/learning/report_experiment.cpp
   src/learning/scorer.cpp
   src/learning/state.cpp
   src/learning/step_model.cpp
@@ -17,6 +19,7 @@ add_library(footfall_core SHARED
   src/learning/trainer.cpp
   src/learning/value_function.cpp
   src/learning/walker.cpp
+  src/learning/weights_io.cpp
   src/model/action_grid.cpp
   src/model/leg.cpp
   src/model/leg_kinematics.cpp

@@ -1,0 +1,15 @@
+# The `footfall` command-line tool.
+find_package(nlohmann_json 3 REQUIRED)
+
+add_executable(footfall
+  main.cpp
+  args.cpp
+  progress.cpp
+  model_options.cpp
+  report_table.cpp
+  train_command.cpp
+  walk_command.cpp
+)
+target_link_libraries(footfall PRIVATE footfall::core footfall::terrain footfall::planners
+                      nlohmann_json::nlohmann_json footfall_warnings)
+set_target_properties(footfall PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

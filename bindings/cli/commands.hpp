@@ -1,0 +1,12 @@
+#pragma once
+// The footfall subcommands. Each returns the process exit status and throws
+// footfall::Error for bad input (main prints it and exits with status 2).
+
+#include <span>
+
+namespace footfall::cli {
+
+int train_command(std::span<char* const> argv);
+int walk_command(std::span<char* const> argv);
+
+}  // namespace footfall::cli

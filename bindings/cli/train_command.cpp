@@ -1,0 +1,139 @@
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <string>
+
+#include "commands.hpp"
+#include "footfall/error.hpp"
+#include "footfall/learning/report_experiment.hpp"
+#include "footfall/learning/weights_io.hpp"
+#include "model_options.hpp"
+#include "progress.hpp"
+#include "report_table.hpp"
+
+namespace footfall::cli {
+
+namespace {
+
+Args train_args() {
+  std::vector<OptionSpec> specs{
+      {"preset", "NAME",
+       "footfall (the defaults below), report-literal (the report's setting: literal update, "
+       "fixed rule, raw features, gamma 1, argmax V(s')), or seed-report (run the report's "
+       "experiment side by side with footfall's and print the table)",
+       "footfall"},
+      {"trajectories", "N", "training episodes", "100"},
+      {"transitions", "N", "stop after N transitions in all (0: no limit)", "0"},
+      {"step-cap", "N", "longest episode and evaluation walk, in steps", "1000"},
+      {"seed", "S", "random seed (exploration and tie-breaks)", "1"},
+      {"features", "NAME", "feature set: seed35 or seed23", "seed35"},
+      {"scaling", "MODE", "feature scaling: scaled or raw", "scaled"},
+      {"update", "RULE", "TD(0) update: correct or seed-literal", "correct"},
+      {"target", "MODE", "greedy target: afterstate (r + gamma V(s')) or value-only (V(s'))",
+       "afterstate"},
+      {"alpha", "A", "learning rate", "0.05"},
+      {"gamma", "G", "discount", "0.95"},
+      {"epsilon", "E", "exploration probability while training", "0.1"},
+      {"out", "FILE", "write the learned weights here (JSON)", ""},
+      {"json", "FILE", "write the results here (JSON)", ""},
+      {"seeds", "N", "seed-report: seeds per strategy", "5"},
+      {"threads", "N", "seed-report: worker threads", "2"},
+      {"quiet", "", "no progress output", ""},
+  };
+  for (auto& s : model_option_specs("incentre")) specs.push_back(s);
+  return Args("footfall train [options]",
+              "Learns a linear value with TD(0) on flat ground, then walks greedily with it.",
+              std::move(specs));
+}
+
+void apply_preset(const std::string& preset, TrainOptions& t, std::string& com) {
+  if (preset == "footfall") return;
+  if (preset == "report-literal") {
+    t.update = UpdateRule::kSeedLiteral;
+    t.scaling = Scaling::kRaw;
+    t.gamma = 1.0;
+    t.target = PolicyTarget::kValueOnly;
+    com = "fixed";
+    return;
+  }
+  throw Error("unknown preset '" + preset + "' (expected footfall, report-literal or seed-report)");
+}
+
+TrainOptions train_options(const Args& a, std::string& com) {
+  TrainOptions t;
+  com = a.str("com");
+  apply_preset(a.str("preset"), t, com);
+  t.trajectories = static_cast<int>(a.integer("trajectories", 0, 100'000'000));
+  t.max_transitions = a.integer("transitions", 0, 1'000'000'000'000LL);
+  t.step_cap = static_cast<int>(a.integer("step-cap", 1, 100'000'000));
+  t.seed = a.seed("seed");
+  if (a.given("features")) t.features = feature_set_from_string(a.str("features"));
+  if (a.given("scaling")) t.scaling = scaling_from_string(a.str("scaling"));
+  if (a.given("update")) t.update = update_rule_from_string(a.str("update"));
+  if (a.given("target")) t.target = policy_target_from_string(a.str("target"));
+  if (a.given("alpha")) t.alpha = a.number("alpha", 1e-12, 10.0);
+  if (a.given("gamma")) t.gamma = a.number("gamma", 0.0, 1.0);
+  if (a.given("epsilon")) t.epsilon = a.number("epsilon", 0.0, 1.0);
+  if (a.given("com")) com = a.str("com");
+  return t;
+}
+
+int run_seed_report(const Args& a) {
+  for (const char* single : {"out", "features", "scaling", "update", "target", "alpha", "gamma",
+                             "epsilon", "com", "seed", "transitions", "robot", "grid"})
+    if (a.given(single))
+      throw Error(std::string("option '--") + single + "' does not apply to --preset seed-report");
+  ReportOptions o;
+  o.seeds = static_cast<int>(a.integer("seeds", 1, 1000));
+  o.trajectories = static_cast<int>(a.integer("trajectories", 0, 100'000'000));
+  o.step_cap = static_cast<int>(a.integer("step-cap", 1, 100'000'000));
+  o.threads = static_cast<int>(a.integer("threads", 1, 256));
+  const auto strategies = report_strategies();
+  Progress bar("seed-report", static_cast<int>(strategies.size()) * o.seeds, a.flag("quiet"));
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto rows = run_report_experiment(strategies, o, [&](int done, int) { bar.update(done); });
+  bar.finish();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  print_report_table(std::cout, rows, o);
+  std::printf("(%zu runs in %.1f s on %d threads)\n", rows.size() * static_cast<std::size_t>(o.seeds),
+              seconds, o.threads);
+  if (a.given("json")) write_report_json(a.str("json"), rows, o);
+  return 0;
+}
+
+}  // namespace
+
+int train_command(std::span<char* const> argv) {
+  Args a = train_args();
+  a.parse(argv);
+  if (a.help_requested()) {
+    std::cout << a.help();
+    return 0;
+  }
+  if (a.str("preset") == "seed-report") return run_seed_report(a);
+  std::string com;
+  const TrainOptions t = train_options(a, com);
+  const StepModel model = make_flat_model(a, com_rule_from_string(com));
+  Progress bar("training", t.trajectories, a.flag("quiet"));
+  const auto t0 = std::chrono::steady_clock::now();
+  const TrainResult r = train_td0(model, t, [&](const TrainProgress& p) { bar.update(p.trajectory); });
+  bar.finish();
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const WalkResult w = walk(model, LearnedScorer(r.value, t.gamma, t.target),
+                            WalkOptions{.max_steps = t.step_cap, .seed = t.seed});
+  std::printf("trained %zu trajectories (%lld transitions) in %.2f s%s\n", r.episode_steps.size(),
+              static_cast<long long>(r.transitions), seconds,
+              r.diverged ? "; weights diverged, training stopped" : "");
+  std::printf("greedy walk (%s rule): %d steps, ended by %s, min margin %.4f m, mean %.4f m\n",
+              com.c_str(), w.steps, std::string(to_string(w.end)).c_str(), w.min_margin_m,
+              w.mean_margin_m);
+  const WeightsFile file{r.value, model.config().robot, model.config().grid,
+                         model.config().com_rule, t, r.transitions, r.diverged};
+  if (a.given("out")) {
+    save_weights(a.str("out"), file);
+    std::printf("weights written to %s\n", a.str("out").c_str());
+  }
+  return 0;
+}
+
+}  // namespace footfall::cli

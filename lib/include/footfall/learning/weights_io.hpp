@@ -1,0 +1,47 @@
+#pragma once
+/// @file
+/// Learned weights as versioned JSON: the value function with its feature set
+/// and scales, the robot, the action grid, the COM rule and the training
+/// settings that produced it.
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "footfall/learning/trainer.hpp"
+#include "footfall/learning/value_function.hpp"
+#include "footfall/model/action_grid.hpp"
+#include "footfall/model/robot_model.hpp"
+#include "footfall/stability/com_rule.hpp"
+
+namespace footfall {
+
+/// Everything a weights file holds.
+struct WeightsFile {
+  ValueFunction value;
+  RobotModel robot{};
+  ActionGrid grid{};
+  ComRule com_rule{ComRule::kIncentre};
+  TrainOptions training{};
+  std::int64_t transitions{0};
+  bool diverged{false};
+};
+
+/// The format's name and version, written into every file.
+inline constexpr std::string_view kWeightsFormat = "footfall.weights";
+inline constexpr int kWeightsVersion = 1;
+
+/// Serialises to JSON text (doubles round-trip exactly).
+std::string weights_to_json(const WeightsFile& w);
+/// Parses JSON text; `source` names the input in errors.
+/// @throws Error naming the source and the problem: not JSON, another
+/// format or version, an unknown feature set, a dimension that does not match
+/// the feature set, a missing key, a value that is not a finite number.
+WeightsFile weights_from_json(const std::string& text, const std::string& source);
+
+/// Writes atomically (temporary file, then rename). @throws Error on I/O failure.
+void save_weights(const std::string& path, const WeightsFile& w);
+/// @throws Error naming the file when it is missing, unreadable or invalid.
+WeightsFile load_weights(const std::string& path);
+
+}  // namespace footfall

@@ -1,0 +1,170 @@
+#include "footfall/learning/weights_io.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "../io/json_fields.hpp"
+#include "footfall/error.hpp"
+#include "footfall/io/atomic_file.hpp"
+
+namespace footfall {
+
+namespace {
+
+using nlohmann::json;
+using io::JsonFields;
+
+json robot_to_json(const RobotModel& r) {
+  const JointLimits& l = r.limits;
+  return {{"name", r.name},
+          {"body_length_m", r.body_length_m},
+          {"body_width_m", r.body_width_m},
+          {"thigh_length_m", r.thigh_length_m},
+          {"shank_length_m", r.shank_length_m},
+          {"nominal_height_m", r.nominal_height_m},
+          {"max_step_height_m", r.max_step_height_m},
+          {"grid_cell_m", r.grid_cell_m},
+          {"limits_rad",
+           {{"abduction", {l.abduction_min_rad, l.abduction_max_rad}},
+            {"flexion", {l.flexion_min_rad, l.flexion_max_rad}},
+            {"knee", {l.knee_min_rad, l.knee_max_rad}}}}};
+}
+
+RobotModel robot_from_json(const JsonFields& f) {
+  RobotModel r;
+  r.name = f.string("name");
+  r.body_length_m = f.number("body_length_m");
+  r.body_width_m = f.number("body_width_m");
+  r.thigh_length_m = f.number("thigh_length_m");
+  r.shank_length_m = f.number("shank_length_m");
+  r.nominal_height_m = f.number("nominal_height_m");
+  r.max_step_height_m = f.number("max_step_height_m");
+  r.grid_cell_m = f.number("grid_cell_m");
+  const JsonFields lim = f.object("limits_rad");
+  const Eigen::VectorXd ab = lim.vector("abduction", 2);
+  const Eigen::VectorXd fl = lim.vector("flexion", 2);
+  const Eigen::VectorXd kn = lim.vector("knee", 2);
+  r.limits = {ab[0], ab[1], fl[0], fl[1], kn[0], kn[1]};
+  try {
+    r.validate();
+  } catch (const Error& e) {
+    f.fail(e.what());
+  }
+  return r;
+}
+
+json training_to_json(const TrainOptions& t) {
+  return {{"alpha", t.alpha},
+          {"gamma", t.gamma},
+          {"epsilon", t.epsilon},
+          {"trajectories", t.trajectories},
+          {"max_transitions", t.max_transitions},
+          {"step_cap", t.step_cap},
+          {"seed", t.seed},
+          {"update", std::string(to_string(t.update))},
+          {"target", std::string(to_string(t.target))}};
+}
+
+template <typename F>
+auto named(const JsonFields& f, const char* key, F&& from_string) {
+  try {
+    return from_string(f.string(key));
+  } catch (const Error& e) {
+    f.fail(e.what());
+  }
+}
+
+TrainOptions training_from_json(const JsonFields& f, FeatureSet set, Scaling scaling) {
+  TrainOptions t;
+  t.alpha = f.number("alpha");
+  t.gamma = f.number("gamma");
+  t.epsilon = f.number("epsilon");
+  t.trajectories = static_cast<int>(f.integer("trajectories"));
+  t.max_transitions = f.integer("max_transitions");
+  t.step_cap = static_cast<int>(f.integer("step_cap"));
+  const auto& seed = f.at("seed");
+  if (!seed.is_number_unsigned()) f.fail("'seed' is not a non-negative whole number");
+  t.seed = seed.get<std::uint64_t>();
+  t.update = named(f, "update", update_rule_from_string);
+  t.target = named(f, "target", policy_target_from_string);
+  t.features = set;
+  t.scaling = scaling;
+  return t;
+}
+
+}  // namespace
+
+std::string weights_to_json(const WeightsFile& w) {
+  const ValueFunction& v = w.value;
+  const FeatureSet set = v.feature_set();
+  json names = json::array();
+  for (int i = 0; i < feature_dimension(set); ++i) names.push_back(feature_name(set, i));
+  const json j = {
+      {"format", std::string(kWeightsFormat)},
+      {"version", kWeightsVersion},
+      {"feature_set", std::string(to_string(set))},
+      {"dimension", feature_dimension(set)},
+      {"feature_names", names},
+      {"scaling",
+       {{"mode", std::string(to_string(v.scaling().mode))},
+        {"centre", io::to_json_array(v.scaling().centre)},
+        {"scale", io::to_json_array(v.scaling().scale)}}},
+      {"weights", io::to_json_array(v.weights())},
+      {"robot", robot_to_json(w.robot)},
+      {"grid",
+       {{"columns", w.grid.columns},
+        {"rows", w.grid.rows},
+        {"first_row", w.grid.first_row},
+        {"cell_m", w.grid.cell_m}}},
+      {"com_rule", std::string(to_string(w.com_rule))},
+      {"training", training_to_json(w.training)},
+      {"transitions", w.transitions},
+      {"diverged", w.diverged}};
+  return j.dump(2) + "\n";
+}
+
+WeightsFile weights_from_json(const std::string& text, const std::string& source) {
+  const json j = io::parse_json(text, source);
+  const JsonFields f(j, source);
+  if (f.string("format") != kWeightsFormat)
+    f.fail("format is '" + f.string("format") + "', expected '" + std::string(kWeightsFormat) + "'");
+  if (f.integer("version") != kWeightsVersion)
+    f.fail("version " + std::to_string(f.integer("version")) + " is not supported (expected " +
+           std::to_string(kWeightsVersion) + ")");
+  const FeatureSet set = named(f, "feature_set", feature_set_from_string);
+  const int n = feature_dimension(set);
+  if (f.integer("dimension") != n)
+    f.fail("dimension " + std::to_string(f.integer("dimension")) + " does not match feature set " +
+           std::string(to_string(set)) + " (" + std::to_string(n) + ")");
+  const JsonFields sc = f.object("scaling");
+  FeatureScaling scaling{named(sc, "mode", scaling_from_string), sc.vector("centre", n),
+                         sc.vector("scale", n)};
+  if ((scaling.scale.array() <= 0.0).any()) sc.fail("a scale is not positive");
+  const Eigen::VectorXd weights = f.vector("weights", n);
+  const Scaling mode = scaling.mode;
+  WeightsFile w{ValueFunction(set, std::move(scaling), weights)};
+  w.robot = robot_from_json(f.object("robot"));
+  const JsonFields g = f.object("grid");
+  w.grid = ActionGrid{static_cast<int>(g.integer("columns")), static_cast<int>(g.integer("rows")),
+                      static_cast<int>(g.integer("first_row")), g.number("cell_m")};
+  try {
+    w.grid.validate();
+  } catch (const Error& e) {
+    g.fail(e.what());
+  }
+  w.com_rule = named(f, "com_rule", com_rule_from_string);
+  w.training = training_from_json(f.object("training"), set, mode);
+  w.transitions = f.integer("transitions");
+  w.diverged = f.boolean("diverged");
+  return w;
+}
+
+void save_weights(const std::string& path, const WeightsFile& w) {
+  io::write_file_atomic(path, weights_to_json(w));
+}
+
+WeightsFile load_weights(const std::string& path) {
+  const std::string text = io::read_file(path, "weights file");
+  return weights_from_json(text, "weights file '" + path + "'");
+}
+
+}  // namespace footfall
