@@ -1,0 +1,50 @@
+# GoogleTest suites mirroring the folders, plus the CLI tests (pytest).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(footfall_test_support INTERFACE)
+target_compile_definitions(footfall_test_support INTERFACE
+  FOOTFALL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+target_include_directories(footfall_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_executable(footfall_core_tests
+  lib/error_test.cpp
+  lib/leg_kinematics_test.cpp
+  lib/action_grid_test.cpp
+  lib/stance_test.cpp
+  lib/reference_path_test.cpp
+  lib/support_polygon_test.cpp
+  lib/com_rule_test.cpp
+  lib/step_model_test.cpp
+  lib/features_test.cpp
+  lib/td0_test.cpp
+  lib/scorer_test.cpp
+  lib/policy_test.cpp
+  lib/trainer_test.cpp
+  lib/weights_io_test.cpp
+  lib/report_experiment_test.cpp
+)
+target_link_libraries(footfall_core_tests PRIVATE footfall::core footfall_test_support
+                      GTest::gtest_main footfall_warnings)
+gtest_discover_tests(footfall_core_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(footfall_terrain_tests terrain/octree_file_test.cpp)
+target_link_libraries(footfall_terrain_tests PRIVATE footfall::terrain footfall_test_support
+                      GTest::gtest_main footfall_warnings)
+gtest_discover_tests(footfall_terrain_tests DISCOVERY_TIMEOUT 60)
+
+add_executable(footfall_planners_tests planners/ompl_info_test.cpp)
+target_link_libraries(footfall_planners_tests PRIVATE footfall::planners GTest::gtest_main
+                      footfall_warnings)
+gtest_discover_tests(footfall_planners_tests DISCOVERY_TIMEOUT 60)
+
+# The CLI end to end: exit codes, messages and outputs. Debian's python3 (with
+# pytest) is pinned because another python3 may come first on PATH.
+find_program(FOOTFALL_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT FOOTFALL_PYTHON3)
+  find_program(FOOTFALL_PYTHON3 NAMES python3 REQUIRED)
+endif()
+add_test(NAME cli_tests
+         COMMAND ${FOOTFALL_PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+set_tests_properties(cli_tests PROPERTIES
+  ENVIRONMENT "FOOTFALL_CLI=$<TARGET_FILE:footfall>;FOOTFALL_DATA_DIR=${PROJECT_SOURCE_DIR}/data")

@@ -40,8 +40,8 @@ void Args::parse(std::span<char* const> argv) {
       continue;
     }
     if (!inline_value) {
-      if (i + 1 >= argv.size()) throw Error("option '--" + word + "' needs a value <" +
-                                            s.value_name + ">");
+      if (i + 1 >= argv.size())
+        throw Error("option '--" + word + "' needs a value <" + s.value_name + ">");
       value = argv[++i];
     }
     values_[word] = value;

@@ -39,9 +39,8 @@ int run(int argc, char** argv) {
     return 0;
   }
   if (command == "--version") {
-    std::cout << "footfall " << footfall::version() << " ("
-              << footfall::core_dependency_versions() << ", "
-              << footfall::terrain::octomap_version() << ", "
+    std::cout << "footfall " << footfall::version() << " (" << footfall::core_dependency_versions()
+              << ", " << footfall::terrain::octomap_version() << ", "
               << footfall::planners::ompl_version() << ")\n";
     return 0;
   }

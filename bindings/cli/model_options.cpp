@@ -25,8 +25,8 @@ StepModel make_flat_model(const Args& args, ComRule rule, const RobotModel* robo
     c.robot = *robot_default;
   }
   if (args.given("grid") || grid_default == nullptr) {
-    c.grid = action_grid_preset(args.given("grid") ? args.str("grid") : "seed70",
-                                c.robot.grid_cell_m);
+    c.grid =
+        action_grid_preset(args.given("grid") ? args.str("grid") : "seed70", c.robot.grid_cell_m);
   } else {
     c.grid = *grid_default;
   }

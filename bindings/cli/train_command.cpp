@@ -93,10 +93,11 @@ int run_seed_report(const Args& a) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto rows = run_report_experiment(strategies, o, [&](int done, int) { bar.update(done); });
   bar.finish();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   print_report_table(std::cout, rows, o);
-  std::printf("(%zu runs in %.1f s on %d threads)\n", rows.size() * static_cast<std::size_t>(o.seeds),
-              seconds, o.threads);
+  std::printf("(%zu runs in %.1f s on %d threads)\n",
+              rows.size() * static_cast<std::size_t>(o.seeds), seconds, o.threads);
   if (a.given("json")) write_report_json(a.str("json"), rows, o);
   return 0;
 }
@@ -116,9 +117,11 @@ int train_command(std::span<char* const> argv) {
   const StepModel model = make_flat_model(a, com_rule_from_string(com));
   Progress bar("training", t.trajectories, a.flag("quiet"));
   const auto t0 = std::chrono::steady_clock::now();
-  const TrainResult r = train_td0(model, t, [&](const TrainProgress& p) { bar.update(p.trajectory); });
+  const TrainResult r =
+      train_td0(model, t, [&](const TrainProgress& p) { bar.update(p.trajectory); });
   bar.finish();
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const WalkResult w = walk(model, LearnedScorer(r.value, t.gamma, t.target),
                             WalkOptions{.max_steps = t.step_cap, .seed = t.seed});
   std::printf("trained %zu trajectories (%lld transitions) in %.2f s%s\n", r.episode_steps.size(),
@@ -127,8 +130,9 @@ int train_command(std::span<char* const> argv) {
   std::printf("greedy walk (%s rule): %d steps, ended by %s, min margin %.4f m, mean %.4f m\n",
               com.c_str(), w.steps, std::string(to_string(w.end)).c_str(), w.min_margin_m,
               w.mean_margin_m);
-  const WeightsFile file{r.value, model.config().robot, model.config().grid,
-                         model.config().com_rule, t, r.transitions, r.diverged};
+  const WeightsFile file{
+      r.value, model.config().robot, model.config().grid, model.config().com_rule,
+      t,       r.transitions,        r.diverged};
   if (a.given("out")) {
     save_weights(a.str("out"), file);
     std::printf("weights written to %s\n", a.str("out").c_str());

@@ -18,8 +18,8 @@ namespace {
 
 Args walk_args() {
   std::vector<OptionSpec> specs{
-      {"weights", "FILE", "learned weights (from footfall train --out); needed for --scorer learned",
-       ""},
+      {"weights", "FILE",
+       "learned weights (from footfall train --out); needed for --scorer learned", ""},
       {"scorer", "NAME", "learned, zero (reward only), hand (hand-tuned) or random", "learned"},
       {"steps", "N", "step budget of the walk", "1000"},
       {"seed", "S", "tie-break seed", "1"},
@@ -60,7 +60,7 @@ int walk_command(std::span<char* const> argv) {
   if (a.given("weights")) weights = load_weights(a.str("weights"));
   if (scorer_name == "learned" && !weights)
     throw Error("footfall walk --scorer learned needs --weights FILE");
-  const ComRule rule = a.given("com")       ? com_rule_from_string(a.str("com"))
+  const ComRule rule = a.given("com")        ? com_rule_from_string(a.str("com"))
                        : weights.has_value() ? weights->com_rule
                                              : ComRule::kIncentre;
   const StepModel model = make_flat_model(a, rule, weights ? &weights->robot : nullptr,
@@ -78,9 +78,10 @@ int walk_command(std::span<char* const> argv) {
   } else {
     throw Error("unknown scorer '" + scorer_name + "' (expected learned, zero, hand or random)");
   }
-  const WalkResult w = walk(model, *scorer,
-                            WalkOptions{.max_steps = static_cast<int>(a.integer("steps", 0, 100'000'000)),
-                                        .seed = a.seed("seed")});
+  const WalkResult w =
+      walk(model, *scorer,
+           WalkOptions{.max_steps = static_cast<int>(a.integer("steps", 0, 100'000'000)),
+                       .seed = a.seed("seed")});
   std::printf("%s scorer, %s rule: %d steps, ended by %s, min margin %.4f m, mean %.4f m\n",
               scorer_name.c_str(), std::string(to_string(rule)).c_str(), w.steps,
               std::string(to_string(w.end)).c_str(), w.min_margin_m, w.mean_margin_m);

@@ -15,8 +15,7 @@ std::string core_dependency_versions() {
   nlopt_version(&major, &minor, &bugfix);
   std::ostringstream out;
   out << "Eigen " << EIGEN_WORLD_VERSION << '.' << EIGEN_MAJOR_VERSION << '.' << EIGEN_MINOR_VERSION
-      << ", CGAL " << CGAL_VERSION_STR << ", NLopt " << major << '.' << minor << '.'
-      << bugfix;
+      << ", CGAL " << CGAL_VERSION_STR << ", NLopt " << major << '.' << minor << '.' << bugfix;
   return out.str();
 }
 

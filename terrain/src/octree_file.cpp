@@ -26,7 +26,8 @@ std::unique_ptr<octomap::OcTree> read_tree(const std::string& path) {
     // readBinary reports damage with `false` but may leave the tree half
     // filled: the tree is discarded then, never returned.
     if (!tree->readBinary(path))
-      throw Error("octree file '" + path + "': not a readable binary octree (.bt): bad header, "
+      throw Error("octree file '" + path +
+                  "': not a readable binary octree (.bt): bad header, "
                   "truncated or damaged data");
     return tree;
   }

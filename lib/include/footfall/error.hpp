@@ -39,8 +39,8 @@ template <typename... Values>
 
 /// Throws footfall::Error when `cond` is false, naming the condition and the
 /// values of the listed expressions: FOOTFALL_CHECK(cell_m > 0, cell_m).
-#define FOOTFALL_CHECK(cond, ...)                                                 \
-  do {                                                                            \
-    if (!(cond)) [[unlikely]]                                                     \
-      ::footfall::detail::check_failed(#cond, #__VA_ARGS__, __VA_ARGS__);         \
+#define FOOTFALL_CHECK(cond, ...)                                         \
+  do {                                                                    \
+    if (!(cond)) [[unlikely]]                                             \
+      ::footfall::detail::check_failed(#cond, #__VA_ARGS__, __VA_ARGS__); \
   } while (false)

@@ -26,14 +26,22 @@ double feature_unit(FeatureKind kind, const RobotModel& robot) {
   // lengths scaled by leg length so that a larger robot sees the same numbers.
   const double length = 0.3 * robot.leg_length_m() / 0.32;
   switch (kind) {
-    case FeatureKind::kOrientation: return 1.0;  // 1 − cos: dimensionless, in [0, 2]
-    case FeatureKind::kPathDistance: return length;
-    case FeatureKind::kPathAngle: return 1.5;
-    case FeatureKind::kPosition: return length;
-    case FeatureKind::kJointAngle: return 1.5;
-    case FeatureKind::kArea: return length * length / 3.0;
-    case FeatureKind::kHeight: return length;
-    case FeatureKind::kOneHot: return 1.0;
+    case FeatureKind::kOrientation:
+      return 1.0;  // 1 − cos: dimensionless, in [0, 2]
+    case FeatureKind::kPathDistance:
+      return length;
+    case FeatureKind::kPathAngle:
+      return 1.5;
+    case FeatureKind::kPosition:
+      return length;
+    case FeatureKind::kJointAngle:
+      return 1.5;
+    case FeatureKind::kArea:
+      return length * length / 3.0;
+    case FeatureKind::kHeight:
+      return length;
+    case FeatureKind::kOneHot:
+      return 1.0;
   }
   return 1.0;
 }

@@ -49,15 +49,20 @@ FeatureKind feature_kind(FeatureSet set, int i) {
 std::string feature_name(FeatureSet set, int i) {
   static constexpr std::array<const char*, 3> kOrientation{"roll", "pitch", "yaw_error"};
   switch (feature_kind(set, i)) {
-    case FeatureKind::kOrientation: return std::string("one_minus_cos_") + kOrientation[i];
-    case FeatureKind::kPathDistance: return "e1";
-    case FeatureKind::kPathAngle: return "e2";
+    case FeatureKind::kOrientation:
+      return std::string("one_minus_cos_") + kOrientation[i];
+    case FeatureKind::kPathDistance:
+      return "e1";
+    case FeatureKind::kPathAngle:
+      return "e2";
     case FeatureKind::kPosition:
       return "foot_" + std::string(to_string(kLegs[(i - 5) / 3])) + "_" + kAxes[(i - 5) % 3];
     case FeatureKind::kJointAngle:
       return "joint_" + std::string(to_string(kLegs[(i - 17) / 3])) + "_" + kJoints[(i - 17) % 3];
-    case FeatureKind::kArea: return "support_area";
-    case FeatureKind::kHeight: return "com_height";
+    case FeatureKind::kArea:
+      return "support_area";
+    case FeatureKind::kHeight:
+      return "com_height";
     case FeatureKind::kOneHot:
       return "next_" + std::string(to_string(kLegs[i - tail_start(set) - 2]));
   }

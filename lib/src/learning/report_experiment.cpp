@@ -46,7 +46,8 @@ RunOutcome run_one(const Strategy& s, std::uint64_t seed, const ReportOptions& o
       return {walk(model, ZeroScorer{}, walk_options)};
     case StrategyScorer::kHand:
       return {walk(model, HandTunedScorer(model.config().robot), walk_options)};
-    case StrategyScorer::kLearned: break;
+    case StrategyScorer::kLearned:
+      break;
   }
   TrainOptions t = s.train;
   t.seed = seed;
@@ -92,9 +93,9 @@ std::vector<Strategy> report_strategies() {
   };
 }
 
-std::vector<StrategyResult> run_report_experiment(
-    const std::vector<Strategy>& strategies, const ReportOptions& o,
-    const std::function<void(int, int)>& on_run) {
+std::vector<StrategyResult> run_report_experiment(const std::vector<Strategy>& strategies,
+                                                  const ReportOptions& o,
+                                                  const std::function<void(int, int)>& on_run) {
   FOOTFALL_CHECK(o.seeds > 0 && o.trajectories >= 0 && o.step_cap > 0 && o.threads > 0, o.seeds,
                  o.trajectories, o.step_cap, o.threads);
   std::vector<StrategyResult> results(strategies.size());

@@ -15,12 +15,10 @@ StepModel::StepModel(StepModelConfig config, ReferencePath path)
   config_.robot.validate();
   config_.grid.validate();
   FOOTFALL_CHECK(std::isfinite(config_.com.fixed_step_m), config_.com.fixed_step_m);
-  FOOTFALL_CHECK(std::isfinite(config_.reward.fall_reward) &&
-                     std::isfinite(config_.reward.stuck_reward) &&
-                     std::isfinite(config_.reward.fall_epsilon_m) &&
-                     config_.reward.fall_epsilon_m >= 0.0,
-                 config_.reward.fall_reward, config_.reward.stuck_reward,
-                 config_.reward.fall_epsilon_m);
+  FOOTFALL_CHECK(
+      std::isfinite(config_.reward.fall_reward) && std::isfinite(config_.reward.stuck_reward) &&
+          std::isfinite(config_.reward.fall_epsilon_m) && config_.reward.fall_epsilon_m >= 0.0,
+      config_.reward.fall_reward, config_.reward.stuck_reward, config_.reward.fall_epsilon_m);
 }
 
 bool StepModel::place_body(const std::array<Eigen::Vector3d, 4>& feet, Leg next_leg,

@@ -21,8 +21,8 @@ UpdateRule update_rule_from_string(std::string_view name) {
 
 std::span<const std::string_view> update_rule_names() { return kNames; }
 
-void td0_update(Eigen::Ref<Eigen::VectorXd> w, const FeatureVector& phi, double delta,
-                double alpha, UpdateRule rule) {
+void td0_update(Eigen::Ref<Eigen::VectorXd> w, const FeatureVector& phi, double delta, double alpha,
+                UpdateRule rule) {
   switch (rule) {
     case UpdateRule::kSemiGradient:
       w += (alpha * delta) * phi;

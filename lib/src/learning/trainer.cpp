@@ -62,7 +62,9 @@ struct EpisodeRunner {
       const Choice c = choose_action(model, s, scorer, policy, rng, chosen, scratch);
       if (c.action < 0) {  // Stuck: terminal, with the stuck reward
         return update(td_error(model.config().reward.stuck_reward, 0.0, value.value(phi_s),
-                               options.gamma, true)) ? step : -1;
+                               options.gamma, true))
+                   ? step
+                   : -1;
       }
       const bool terminal = chosen.outcome == StepOutcome::kFall;
       value.features(chosen.next, phi_next);
@@ -89,8 +91,8 @@ TrainResult train_td0(const StepModel& model, const TrainOptions& options, Value
     const int steps = runner.run();
     result.episode_steps.push_back(steps < 0 ? 0 : steps);
     if (on_episode)
-      on_episode(TrainProgress{ep + 1, options.trajectories, steps < 0 ? 0 : steps,
-                               result.transitions});
+      on_episode(
+          TrainProgress{ep + 1, options.trajectories, steps < 0 ? 0 : steps, result.transitions});
     if (steps < 0) break;
   }
   return result;
@@ -98,9 +100,9 @@ TrainResult train_td0(const StepModel& model, const TrainOptions& options, Value
 
 TrainResult train_td0(const StepModel& model, const TrainOptions& options,
                       const std::function<void(const TrainProgress&)>& on_episode) {
-  return train_td0(
-      model, options,
-      ValueFunction::zero(options.features, options.scaling, model.config().robot), on_episode);
+  return train_td0(model, options,
+                   ValueFunction::zero(options.features, options.scaling, model.config().robot),
+                   on_episode);
 }
 
 }  // namespace footfall

@@ -10,8 +10,8 @@ namespace footfall {
 
 namespace {
 
-using nlohmann::json;
 using io::JsonFields;
+using nlohmann::json;
 
 json robot_to_json(const RobotModel& r) {
   const JointLimits& l = r.limits;
@@ -98,27 +98,26 @@ std::string weights_to_json(const WeightsFile& w) {
   const FeatureSet set = v.feature_set();
   json names = json::array();
   for (int i = 0; i < feature_dimension(set); ++i) names.push_back(feature_name(set, i));
-  const json j = {
-      {"format", std::string(kWeightsFormat)},
-      {"version", kWeightsVersion},
-      {"feature_set", std::string(to_string(set))},
-      {"dimension", feature_dimension(set)},
-      {"feature_names", names},
-      {"scaling",
-       {{"mode", std::string(to_string(v.scaling().mode))},
-        {"centre", io::to_json_array(v.scaling().centre)},
-        {"scale", io::to_json_array(v.scaling().scale)}}},
-      {"weights", io::to_json_array(v.weights())},
-      {"robot", robot_to_json(w.robot)},
-      {"grid",
-       {{"columns", w.grid.columns},
-        {"rows", w.grid.rows},
-        {"first_row", w.grid.first_row},
-        {"cell_m", w.grid.cell_m}}},
-      {"com_rule", std::string(to_string(w.com_rule))},
-      {"training", training_to_json(w.training)},
-      {"transitions", w.transitions},
-      {"diverged", w.diverged}};
+  const json j = {{"format", std::string(kWeightsFormat)},
+                  {"version", kWeightsVersion},
+                  {"feature_set", std::string(to_string(set))},
+                  {"dimension", feature_dimension(set)},
+                  {"feature_names", names},
+                  {"scaling",
+                   {{"mode", std::string(to_string(v.scaling().mode))},
+                    {"centre", io::to_json_array(v.scaling().centre)},
+                    {"scale", io::to_json_array(v.scaling().scale)}}},
+                  {"weights", io::to_json_array(v.weights())},
+                  {"robot", robot_to_json(w.robot)},
+                  {"grid",
+                   {{"columns", w.grid.columns},
+                    {"rows", w.grid.rows},
+                    {"first_row", w.grid.first_row},
+                    {"cell_m", w.grid.cell_m}}},
+                  {"com_rule", std::string(to_string(w.com_rule))},
+                  {"training", training_to_json(w.training)},
+                  {"transitions", w.transitions},
+                  {"diverged", w.diverged}};
   return j.dump(2) + "\n";
 }
 
@@ -126,7 +125,8 @@ WeightsFile weights_from_json(const std::string& text, const std::string& source
   const json j = io::parse_json(text, source);
   const JsonFields f(j, source);
   if (f.string("format") != kWeightsFormat)
-    f.fail("format is '" + f.string("format") + "', expected '" + std::string(kWeightsFormat) + "'");
+    f.fail("format is '" + f.string("format") + "', expected '" + std::string(kWeightsFormat) +
+           "'");
   if (f.integer("version") != kWeightsVersion)
     f.fail("version " + std::to_string(f.integer("version")) + " is not supported (expected " +
            std::to_string(kWeightsVersion) + ")");

@@ -8,10 +8,14 @@ namespace footfall {
 
 std::string_view to_string(Leg leg) {
   switch (leg) {
-    case Leg::kLF: return "LF";
-    case Leg::kRF: return "RF";
-    case Leg::kLH: return "LH";
-    case Leg::kRH: return "RH";
+    case Leg::kLF:
+      return "LF";
+    case Leg::kRF:
+      return "RF";
+    case Leg::kLH:
+      return "LH";
+    case Leg::kRH:
+      return "RH";
   }
   return "?";
 }

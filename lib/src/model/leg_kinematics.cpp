@@ -1,8 +1,21 @@
 #include "footfall/model/leg_kinematics.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace footfall {
+
+namespace {
+// Rounding puts a configuration that sits exactly on a limit a few ulps
+// outside it; such a solution is accepted and clamped onto the limit.
+constexpr double kLimitTolerance_rad = 1e-9;
+
+bool clamp_into(double lo, double hi, double& q) {
+  if (q < lo - kLimitTolerance_rad || q > hi + kLimitTolerance_rad) return false;
+  q = std::clamp(q, lo, hi);
+  return true;
+}
+}  // namespace
 
 Eigen::Vector3d leg_forward(const RobotModel& robot, const JointAngles& q) {
   const double l1 = robot.thigh_length_m;
@@ -16,9 +29,8 @@ Eigen::Vector3d leg_forward(const RobotModel& robot, const JointAngles& q) {
 
 bool within_limits(const RobotModel& robot, const JointAngles& q) {
   const JointLimits& l = robot.limits;
-  return q[0] >= l.abduction_min_rad && q[0] <= l.abduction_max_rad &&
-         q[1] >= l.flexion_min_rad && q[1] <= l.flexion_max_rad && q[2] >= l.knee_min_rad &&
-         q[2] <= l.knee_max_rad;
+  return q[0] >= l.abduction_min_rad && q[0] <= l.abduction_max_rad && q[1] >= l.flexion_min_rad &&
+         q[1] <= l.flexion_max_rad && q[2] >= l.knee_min_rad && q[2] <= l.knee_max_rad;
 }
 
 std::optional<JointAngles> leg_inverse(const RobotModel& robot, const Eigen::Vector3d& p_HF) {
@@ -34,9 +46,14 @@ std::optional<JointAngles> leg_inverse(const RobotModel& robot, const Eigen::Vec
   const double c = (d2 - l1 * l1 - l2 * l2) / (2.0 * l1 * l2);
   if (c > 1.0 || c < -1.0) return std::nullopt;
   const double knee = -std::acos(c);
-  const double flexion = std::atan2(v, u) - std::atan2(l2 * std::sin(knee), l1 + l2 * std::cos(knee));
+  const double flexion =
+      std::atan2(v, u) - std::atan2(l2 * std::sin(knee), l1 + l2 * std::cos(knee));
   JointAngles q{abduction, flexion, knee};
-  if (!within_limits(robot, q)) return std::nullopt;
+  const JointLimits& l = robot.limits;
+  if (!clamp_into(l.abduction_min_rad, l.abduction_max_rad, q[0]) ||
+      !clamp_into(l.flexion_min_rad, l.flexion_max_rad, q[1]) ||
+      !clamp_into(l.knee_min_rad, l.knee_max_rad, q[2]))
+    return std::nullopt;
   return q;
 }
 

@@ -17,7 +17,8 @@ std::string_view to_string(ComRule rule) { return kNames[static_cast<std::size_t
 ComRule com_rule_from_string(std::string_view name) {
   for (std::size_t i = 0; i < kNames.size(); ++i)
     if (name == kNames[i]) return static_cast<ComRule>(i);
-  throw Error("unknown COM rule '" + std::string(name) + "' (expected fixed, centroid or incentre)");
+  throw Error("unknown COM rule '" + std::string(name) +
+              "' (expected fixed, centroid or incentre)");
 }
 
 std::span<const std::string_view> com_rule_names() { return kNames; }

@@ -51,7 +51,8 @@ double ccw_margin(const std::array<Point, N>& poly, std::size_t n, const Point& 
 Support degenerate_support(std::span<const Eigen::Vector2d> pts, const Eigen::Vector2d& p) {
   double d = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < pts.size(); ++i)
-    for (std::size_t j = i; j < pts.size(); ++j) d = std::min(d, segment_distance(p, pts[i], pts[j]));
+    for (std::size_t j = i; j < pts.size(); ++j)
+      d = std::min(d, segment_distance(p, pts[i], pts[j]));
   // A segment's points have no interior: the margin is minus the distance,
   // and a COM exactly on the segment is still unstable (degenerate = true).
   return Support{.margin_m = -d, .area_m2 = 0.0, .degenerate = true};
@@ -87,8 +88,8 @@ Support polygon_support(std::span<const Eigen::Vector2d> feet, const Eigen::Vect
     const Point& v = hull[(i + 1) % n];
     area2 += u.x() * v.y() - v.x() * u.y();
   }
-  return Support{.margin_m = ccw_margin(hull, n, to_cgal(p)), .area_m2 = 0.5 * area2,
-                 .degenerate = false};
+  return Support{
+      .margin_m = ccw_margin(hull, n, to_cgal(p)), .area_m2 = 0.5 * area2, .degenerate = false};
 }
 
 Eigen::Vector2d triangle_centroid(const Eigen::Vector2d& a, const Eigen::Vector2d& b,

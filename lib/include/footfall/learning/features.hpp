@@ -31,14 +31,14 @@ int feature_dimension(FeatureSet set);
 
 /// What a feature measures, so that scaling can pick its unit.
 enum class FeatureKind : std::uint8_t {
-  kOrientation,  ///< 1 − cos(angle)
-  kPathDistance, ///< e1 [m]
-  kPathAngle,    ///< e2 [rad]
-  kPosition,     ///< foot coordinate in the body frame [m]
-  kJointAngle,   ///< [rad]
-  kArea,         ///< support-triangle area [m²]
-  kHeight,       ///< COM height above the mean foot height [m]
-  kOneHot,       ///< which leg lifts next
+  kOrientation,   ///< 1 − cos(angle)
+  kPathDistance,  ///< e1 [m]
+  kPathAngle,     ///< e2 [rad]
+  kPosition,      ///< foot coordinate in the body frame [m]
+  kJointAngle,    ///< [rad]
+  kArea,          ///< support-triangle area [m²]
+  kHeight,        ///< COM height above the mean foot height [m]
+  kOneHot,        ///< which leg lifts next
 };
 
 /// Name ("foot_LF_x") and kind of feature `i` of `set`.

@@ -9,15 +9,15 @@
 namespace footfall {
 
 struct PolicyOptions {
-  double epsilon{0.0};           ///< probability of a uniform feasible action
-  double tie_tolerance{1e-12};   ///< scores this close tie; the RNG breaks ties
+  double epsilon{0.0};          ///< probability of a uniform feasible action
+  double tie_tolerance{1e-12};  ///< scores this close tie; the RNG breaks ties
 };
 
 /// What the policy chose.
 struct Choice {
-  int action{-1};       ///< −1 when no action is feasible (Stuck)
-  int feasible{0};      ///< feasible actions seen
-  bool explored{false}; ///< chosen uniformly (ε) rather than greedily
+  int action{-1};        ///< −1 when no action is feasible (Stuck)
+  int feasible{0};       ///< feasible actions seen
+  bool explored{false};  ///< chosen uniformly (ε) rather than greedily
   double score{0.0};
 };
 

@@ -24,7 +24,7 @@ struct Strategy {
   std::string description;  ///< what the row changes
   StrategyScorer scorer{StrategyScorer::kLearned};
   ComRule com_rule{ComRule::kFixed};
-  TrainOptions train{};     ///< used by learned rows; seed set per run
+  TrainOptions train{};  ///< used by learned rows; seed set per run
 };
 
 /// The rows, each changing one thing from its neighbour: (a) the report's own
@@ -49,8 +49,8 @@ struct StrategyResult {
   std::vector<WalkResult> walks;  ///< one greedy walk per seed (no track)
   int max_steps{0};
   double mean_steps{0.0};
-  int capped{0};     ///< walks that reached the step cap
-  int diverged{0};   ///< training runs whose weights left the finite range
+  int capped{0};    ///< walks that reached the step cap
+  int diverged{0};  ///< training runs whose weights left the finite range
 };
 
 /// Runs every (strategy, seed) pair on `threads` threads; the results do not

@@ -16,14 +16,14 @@ namespace footfall {
 
 /// A stance after the COM shift, with its derived quantities.
 struct State {
-  Stance stance{};                       ///< stance.next_leg lifts next
+  Stance stance{};                                    ///< stance.next_leg lifts next
   Eigen::Matrix3d R_WB{Eigen::Matrix3d::Identity()};  ///< body orientation
-  std::array<JointAngles, 4> q{};        ///< joint angles of each leg at this pose
-  Support support{};                     ///< triangle of next_leg, seen from the COM
-  PathProjection path{};                 ///< the COM against the reference path
-  double yaw_error_rad{0.0};             ///< body yaw − path tangent, wrapped to (−π, π]
-  double e1_m{0.0};                      ///< |distance of the COM from the path| (report e1)
-  double e2_rad{0.0};                    ///< |yaw error| (report e2)
+  std::array<JointAngles, 4> q{};                     ///< joint angles of each leg at this pose
+  Support support{};                                  ///< triangle of next_leg, seen from the COM
+  PathProjection path{};                              ///< the COM against the reference path
+  double yaw_error_rad{0.0};  ///< body yaw − path tangent, wrapped to (−π, π]
+  double e1_m{0.0};           ///< |distance of the COM from the path| (report e1)
+  double e2_rad{0.0};         ///< |yaw error| (report e2)
 };
 
 /// Builds the state of `stance` against `path`; nothing when a leg is out of reach.

@@ -29,7 +29,7 @@ inline double td_error(double reward, double v_next, double v, double gamma, boo
 }
 
 /// Applies one TD(0) step with error `delta` at features `phi`.
-void td0_update(Eigen::Ref<Eigen::VectorXd> w, const FeatureVector& phi, double delta,
-                double alpha, UpdateRule rule);
+void td0_update(Eigen::Ref<Eigen::VectorXd> w, const FeatureVector& phi, double delta, double alpha,
+                UpdateRule rule);
 
 }  // namespace footfall

@@ -36,7 +36,7 @@ struct TrainOptions {
 struct TrainProgress {
   int trajectory{0};  ///< episodes finished
   int trajectories{0};
-  int steps{0};       ///< stable steps of the episode just finished
+  int steps{0};  ///< stable steps of the episode just finished
   std::int64_t transitions{0};
 };
 

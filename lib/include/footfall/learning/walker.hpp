@@ -27,10 +27,10 @@ struct WalkOptions {
 struct WalkResult {
   int steps{0};  ///< stable steps taken (a step that falls does not count)
   WalkEnd end{WalkEnd::kStepCap};
-  double min_margin_m{0.0};   ///< over the stable states, the start included
+  double min_margin_m{0.0};  ///< over the stable states, the start included
   double mean_margin_m{0.0};
-  int com_fallbacks{0};       ///< steps where the COM rule's target was out of reach
-  std::vector<State> track;   ///< with `record`: the start and every stable state
+  int com_fallbacks{0};      ///< steps where the COM rule's target was out of reach
+  std::vector<State> track;  ///< with `record`: the start and every stable state
 };
 
 /// Greedy walk from the model's start. @throws Error for max_steps < 0.

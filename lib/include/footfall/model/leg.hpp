@@ -27,10 +27,14 @@ Leg leg_from_string(std::string_view name);
 /// The lift sequence 1-4-2-3 (LF, RH, RF, LH), cyclic: the leg that lifts after `leg`.
 constexpr Leg next_in_sequence(Leg leg) {
   switch (leg) {
-    case Leg::kLF: return Leg::kRH;
-    case Leg::kRH: return Leg::kRF;
-    case Leg::kRF: return Leg::kLH;
-    case Leg::kLH: return Leg::kLF;
+    case Leg::kLF:
+      return Leg::kRH;
+    case Leg::kRH:
+      return Leg::kRF;
+    case Leg::kRF:
+      return Leg::kLH;
+    case Leg::kLH:
+      return Leg::kLF;
   }
   return Leg::kLF;
 }

@@ -27,7 +27,8 @@ bool within_limits(const RobotModel& robot, const JointAngles& q);
 
 /// Inverse kinematics of `p_HF` (foot from hip, body axes [m]). Returns the
 /// solution on the knee-bent branch, or nothing when the point is out of reach
-/// or the solution leaves the joint limits.
+/// or the solution leaves the joint limits (by more than 1e-9 rad; a solution
+/// that rounding puts just outside a limit is clamped onto it).
 std::optional<JointAngles> leg_inverse(const RobotModel& robot, const Eigen::Vector3d& p_HF);
 
 }  // namespace footfall

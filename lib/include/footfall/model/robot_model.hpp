@@ -24,13 +24,13 @@ struct JointLimits {
 /// Every number of the robot. Defaults are the `small` preset (DESIGN.md §2).
 struct RobotModel {
   std::string name{"small"};
-  double body_length_m{0.36};     ///< hip to hip, along x
-  double body_width_m{0.20};      ///< hip to hip, along y
+  double body_length_m{0.36};  ///< hip to hip, along x
+  double body_width_m{0.20};   ///< hip to hip, along y
   double thigh_length_m{0.16};
   double shank_length_m{0.16};
-  double nominal_height_m{0.22};  ///< body above the mean foot height
-  double max_step_height_m{0.08}; ///< largest height change of one foot in one step
-  double grid_cell_m{0.02};       ///< default action-grid cell for this robot
+  double nominal_height_m{0.22};   ///< body above the mean foot height
+  double max_step_height_m{0.08};  ///< largest height change of one foot in one step
+  double grid_cell_m{0.02};        ///< default action-grid cell for this robot
   JointLimits limits{};
 
   /// Hip of `leg` in the body frame B (x forward, y left) [m].

@@ -12,7 +12,7 @@ namespace footfall {
 
 /// x-y of the three feet other than `lifting`, in leg order.
 inline std::array<Eigen::Vector2d, 3> support_triangle(const std::array<Eigen::Vector3d, 4>& p_WF,
-                                                        Leg lifting) {
+                                                       Leg lifting) {
   std::array<Eigen::Vector2d, 3> tri;
   int k = 0;
   for (Leg leg : kLegs) {

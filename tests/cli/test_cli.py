@@ -1,0 +1,147 @@
+"""End-to-end tests of the footfall command: exit codes, messages, outputs."""
+
+import json
+import re
+import os
+import subprocess
+
+import pytest
+
+CLI = os.environ.get("FOOTFALL_CLI", "footfall")
+
+
+def run(*args, cwd=None):
+    return subprocess.run([CLI, *args], capture_output=True, text=True, cwd=cwd, timeout=600)
+
+
+def expect_bad_input(result, *needles):
+    """Bad input: exit status 2, a message on stderr, never a crash (a signal)."""
+    assert result.returncode == 2, (result.returncode, result.stdout, result.stderr)
+    assert result.stderr.startswith("footfall: error: "), result.stderr
+    for needle in needles:
+        assert needle in result.stderr, (needle, result.stderr)
+
+
+@pytest.fixture(scope="module")
+def weights(tmp_path_factory):
+    path = tmp_path_factory.mktemp("w") / "weights.json"
+    r = run("train", "--trajectories", "5", "--seed", "3", "--com", "fixed", "--quiet",
+            "--out", str(path))
+    assert r.returncode == 0, r.stderr
+    assert "trained 5 trajectories" in r.stdout
+    return path
+
+
+def test_help_lists_the_commands():
+    r = run("--help")
+    assert r.returncode == 0
+    assert "train" in r.stdout and "walk" in r.stdout
+
+
+def test_no_arguments_is_a_usage_error():
+    r = run()
+    assert r.returncode == 2
+    assert "usage: footfall" in r.stderr
+
+
+def test_version_names_the_libraries():
+    r = run("--version")
+    assert r.returncode == 0
+    for lib in ("footfall 0.", "Eigen", "CGAL", "NLopt", "OctoMap", "OMPL"):
+        assert lib in r.stdout
+
+
+@pytest.mark.parametrize("command", ["train", "walk"])
+def test_subcommand_help_explains_every_option(command):
+    r = run(command, "--help")
+    assert r.returncode == 0
+    options = [w for w in r.stdout.split() if w.startswith("--")]
+    assert "--help" in options
+    for line in r.stdout.splitlines():
+        if line.strip().startswith("--"):
+            assert len(line.split(None, 2)) >= 2, f"option without help text: {line!r}"
+    if command == "train":
+        for opt in ("--preset", "--robot", "--trajectories", "--seed", "--com", "--features",
+                    "--update", "--out", "--json", "--scaling", "--transitions"):
+            assert opt in options, opt
+
+
+def test_unknown_command_option_and_preset():
+    expect_bad_input(run("fly"), "unknown command 'fly'")
+    expect_bad_input(run("train", "--bogus"), "unknown option '--bogus'")
+    expect_bad_input(run("train", "--preset", "nope"), "unknown preset 'nope'")
+    expect_bad_input(run("train", "stray"), "unexpected argument 'stray'")
+
+
+def test_bad_option_values_name_the_option():
+    expect_bad_input(run("train", "--trajectories", "many"), "--trajectories", "'many'")
+    expect_bad_input(run("train", "--alpha", "nan"), "--alpha")
+    expect_bad_input(run("train", "--gamma", "2"), "--gamma")
+    expect_bad_input(run("train", "--com", "hover"), "unknown COM rule 'hover'")
+    expect_bad_input(run("train", "--features", "seed99"), "unknown feature set 'seed99'")
+    expect_bad_input(run("train", "--robot", "huge"), "unknown robot preset 'huge'")
+    expect_bad_input(run("train", "--out"), "needs a value")
+    expect_bad_input(run("train", "--preset", "seed-report", "--out", "x.json"),
+                     "does not apply to --preset seed-report")
+
+
+def test_walk_reports_json(weights, tmp_path):
+    out = tmp_path / "walk.json"
+    r = run("walk", "--weights", str(weights), "--steps", "50", "--json", str(out))
+    assert r.returncode == 0, r.stderr
+    data = json.loads(out.read_text())
+    for key in ("steps", "falls", "min_margin", "mean_margin"):
+        assert key in data
+    assert data["com_rule"] == "fixed"  # taken from the weights file
+    assert 0 <= data["steps"] <= 50
+
+
+def test_baseline_scorers_walk_without_weights(tmp_path):
+    out = tmp_path / "zero.json"
+    r = run("walk", "--scorer", "zero", "--com", "fixed", "--json", str(out))
+    assert r.returncode == 0, r.stderr
+    data = json.loads(out.read_text())
+    assert data["falls"] == 1 and data["steps"] < 10  # W = 0 falls under the fixed rule
+    expect_bad_input(run("walk"), "needs --weights")
+    expect_bad_input(run("walk", "--scorer", "oracle"), "unknown scorer 'oracle'")
+
+
+def test_bad_weights_files(tmp_path, weights):
+    missing = tmp_path / "missing.json"
+    expect_bad_input(run("walk", "--weights", str(missing)), str(missing), "no such file")
+    text = weights.read_text()
+    cases = {
+        "truncated.json": (text[: len(text) // 2], "not valid JSON"),
+        "notjson.json": ("hello", "not valid JSON"),
+        "otherset.json": (text.replace('"seed35"', '"seed23"', 1), "does not match feature set"),
+        "nan.json": (re.sub(r'("weights": \[\s*)[^,\s]+', r"\1null", text, count=1),
+                     "'weights'[0] is not a finite number"),
+    }
+    for name, (content, needle) in cases.items():
+        path = tmp_path / name
+        path.write_text(content)
+        expect_bad_input(run("walk", "--weights", str(path)), str(path), needle)
+
+
+def test_unwritable_output_leaves_nothing(tmp_path):
+    target = tmp_path / "no" / "dir" / "w.json"
+    expect_bad_input(run("train", "--trajectories", "1", "--quiet", "--out", str(target)),
+                     "cannot write")
+    assert not target.parent.exists()
+
+
+def test_seed_report_json_has_a_row_per_strategy(tmp_path):
+    out = tmp_path / "report.json"
+    r = run("train", "--preset", "seed-report", "--trajectories", "3", "--seeds", "2",
+            "--step-cap", "40", "--quiet", "--json", str(out))
+    assert r.returncode == 0, r.stderr
+    assert "The report (Table 1)" in r.stdout
+    rows = json.loads(out.read_text())["strategies"]
+    names = [row["name"] for row in rows]
+    for name in ("a", "b", "c", "d", "e", "zero-fixed", "hand-incentre"):
+        assert name in names
+    for row in rows:
+        assert set(row) >= {"name", "max_steps", "mean_steps"}
+        assert len(row["steps"]) == 2
+        assert row["max_steps"] == max(row["steps"])
+        assert row["mean_steps"] == pytest.approx(sum(row["steps"]) / 2)

@@ -1,0 +1,104 @@
+#include "footfall/learning/scorer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "footfall/learning/policy.hpp"
+#include "test_support.hpp"
+
+namespace footfall {
+namespace {
+
+using testing::flat_model;
+
+// The contract every scorer passes: finite, deterministic scores for every
+// feasible action, and a greedy choice that is feasible and reproducible.
+template <typename T>
+class ScorerContract : public ::testing::Test {
+ protected:
+  ScorerContract()
+      : model_(flat_model(ComRule::kIncentre)),
+        value_(ValueFunction::zero(FeatureSet::kSeed35, Scaling::kScaled, model_.config().robot)) {
+    if constexpr (std::is_same_v<T, LearnedScorer>) {
+      value_.weights().setLinSpaced(35, -1.0, 1.0);  // any non-trivial weights
+      scorer_ = std::make_unique<LearnedScorer>(value_, 0.95, PolicyTarget::kAfterstate);
+    } else if constexpr (std::is_same_v<T, HandTunedScorer>) {
+      scorer_ = std::make_unique<HandTunedScorer>(model_.config().robot);
+    } else {
+      scorer_ = std::make_unique<T>();
+    }
+  }
+  StepModel model_;
+  ValueFunction value_;
+  std::unique_ptr<Scorer> scorer_;
+};
+
+using ScorerTypes = ::testing::Types<LearnedScorer, ZeroScorer, HandTunedScorer, RandomScorer>;
+TYPED_TEST_SUITE(ScorerContract, ScorerTypes);
+
+TYPED_TEST(ScorerContract, ScoresAreFiniteAndDeterministic) {
+  const State s = this->model_.start().next;
+  Transition t;
+  int feasible = 0;
+  for (int a = 0; a < this->model_.action_count(); ++a) {
+    if (this->model_.step(s, a, t) == StepOutcome::kInfeasible) continue;
+    ++feasible;
+    const double score = this->scorer_->score(s, t);
+    EXPECT_TRUE(std::isfinite(score)) << a;
+    EXPECT_EQ(score, this->scorer_->score(s, t)) << a;
+  }
+  EXPECT_GT(feasible, 0);
+  EXPECT_FALSE(this->scorer_->name().empty());
+}
+
+TYPED_TEST(ScorerContract, GreedyChoiceIsFeasibleAndReproducible) {
+  const State s = this->model_.start().next;
+  Transition chosen, scratch, again;
+  Rng rng1(7), rng2(7);
+  const Choice c1 = choose_action(this->model_, s, *this->scorer_, {}, rng1, chosen, scratch);
+  const Choice c2 = choose_action(this->model_, s, *this->scorer_, {}, rng2, again, scratch);
+  ASSERT_GE(c1.action, 0);
+  EXPECT_EQ(c1.action, c2.action);
+  Transition check;
+  EXPECT_NE(this->model_.step(s, c1.action, check), StepOutcome::kInfeasible);
+  EXPECT_EQ(check.next.stance.body.p_WB, chosen.next.stance.body.p_WB);
+  // The chosen action has the best score of all feasible actions.
+  for (int a = 0; a < this->model_.action_count(); ++a) {
+    if (this->model_.step(s, a, check) != StepOutcome::kInfeasible) {
+      EXPECT_LE(this->scorer_->score(s, check), c1.score + 1e-12) << a;
+    }
+  }
+}
+
+TEST(Scorers, ZeroScorerIsTheRewardAndEqualsLearnedWithZeroWeights) {
+  const StepModel model = flat_model(ComRule::kIncentre);
+  const auto zero_value =
+      ValueFunction::zero(FeatureSet::kSeed35, Scaling::kScaled, model.config().robot);
+  const LearnedScorer learned(zero_value, 0.95, PolicyTarget::kAfterstate);
+  const ZeroScorer zero;
+  const State s = model.start().next;
+  Transition t;
+  for (int a = 0; a < model.action_count(); ++a) {
+    if (model.step(s, a, t) == StepOutcome::kInfeasible) continue;
+    EXPECT_EQ(zero.score(s, t), t.reward);
+    EXPECT_EQ(learned.score(s, t), t.reward);
+  }
+}
+
+TEST(Scorers, HandTunedPrefersTheWiderMargin) {
+  const StepModel model = flat_model(ComRule::kIncentre);
+  const HandTunedScorer hand(model.config().robot,
+                             {.margin = 10.0, .progress = 0.0, .direction = 0.0, .stance = 0.0});
+  const State s = model.start().next;
+  Transition t1, t2;
+  ASSERT_EQ(model.step(s, 2, t1), StepOutcome::kStable);
+  ASSERT_EQ(model.step(s, 12, t2), StepOutcome::kStable);
+  ASSERT_NE(t1.next.support.margin_m, t2.next.support.margin_m);
+  EXPECT_EQ(hand.score(s, t1) > hand.score(s, t2),
+            t1.next.support.margin_m > t2.next.support.margin_m);
+}
+
+}  // namespace
+}  // namespace footfall
