@@ -7,6 +7,12 @@
 namespace footfall {
 
 Eigen::Matrix3d rotation_rpy(double roll_rad, double pitch_rad, double yaw_rad) {
+  if (roll_rad == 0.0 && pitch_rad == 0.0) {  // level body: the common case on flat ground
+    const double cy = std::cos(yaw_rad), sy = std::sin(yaw_rad);
+    Eigen::Matrix3d R;
+    R << cy, -sy, 0.0, sy, cy, 0.0, 0.0, 0.0, 1.0;
+    return R;
+  }
   const double cr = std::cos(roll_rad), sr = std::sin(roll_rad);
   const double cp = std::cos(pitch_rad), sp = std::sin(pitch_rad);
   const double cy = std::cos(yaw_rad), sy = std::sin(yaw_rad);
@@ -17,24 +23,41 @@ Eigen::Matrix3d rotation_rpy(double roll_rad, double pitch_rad, double yaw_rad) 
   return R;
 }
 
+bool solve_legs(const RobotModel& robot, const Stance& stance, const Eigen::Matrix3d& R_WB,
+                std::array<JointAngles, 4>& q) {
+  // Distances first: most unreachable poses fail on plain reach, before any trig.
+  const double reach2 = robot.leg_length_m() * robot.leg_length_m();
+  std::array<Eigen::Vector3d, 4> p_HF;
+  for (Leg leg : kLegs) {
+    const Eigen::Vector2d h = robot.hip_B(leg);
+    p_HF[index(leg)] = R_WB.transpose() * (stance.foot(leg) - stance.body.p_WB) -
+                       Eigen::Vector3d(h.x(), h.y(), 0.0);
+    if (!(p_HF[index(leg)].squaredNorm() <= reach2)) return false;
+  }
+  for (Leg leg : kLegs) {
+    const auto solution = leg_inverse(robot, p_HF[index(leg)]);
+    if (!solution) return false;
+    q[index(leg)] = *solution;
+  }
+  return true;
+}
+
+void complete_state(const ReferencePath& path, State& out) {
+  const Eigen::Vector2d com = out.stance.body.p_WB.head<2>();
+  out.support = swing_support(out.stance.p_WF, out.stance.next_leg, com);
+  out.path = path.project(com);
+  out.yaw_error_rad = wrap_angle(out.stance.body.yaw_rad - out.path.tangent_yaw_rad);
+  out.e1_m = out.path.distance_m;
+  out.e2_rad = std::abs(out.yaw_error_rad);
+}
+
 bool make_state_into(const RobotModel& robot, const ReferencePath& path, const Stance& stance,
                      State& out) {
   out.stance = stance;
   const BodyPose& body = stance.body;
   out.R_WB = rotation_rpy(body.roll_rad, body.pitch_rad, body.yaw_rad);
-  for (Leg leg : kLegs) {
-    const Eigen::Vector2d h = robot.hip_B(leg);
-    const Eigen::Vector3d p_BF = out.R_WB.transpose() * (stance.foot(leg) - body.p_WB);
-    const auto q = leg_inverse(robot, p_BF - Eigen::Vector3d(h.x(), h.y(), 0.0));
-    if (!q) return false;
-    out.q[index(leg)] = *q;
-  }
-  const Eigen::Vector2d com = body.p_WB.head<2>();
-  out.support = swing_support(stance.p_WF, stance.next_leg, com);
-  out.path = path.project(com);
-  out.yaw_error_rad = wrap_angle(body.yaw_rad - out.path.tangent_yaw_rad);
-  out.e1_m = out.path.distance_m;
-  out.e2_rad = std::abs(out.yaw_error_rad);
+  if (!solve_legs(robot, out.stance, out.R_WB, out.q)) return false;
+  complete_state(path, out);
   return true;
 }
 

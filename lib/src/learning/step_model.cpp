@@ -21,35 +21,36 @@ StepModel::StepModel(StepModelConfig config, ReferencePath path)
       config_.reward.fall_reward, config_.reward.stuck_reward, config_.reward.fall_epsilon_m);
 }
 
-bool StepModel::place_body(const std::array<Eigen::Vector3d, 4>& feet, Leg next_leg,
-                           const Eigen::Vector2d& com_xy, State& out) const {
-  Stance stance;
-  stance.p_WF = feet;
-  stance.body = body_following_feet(config_.robot, feet, com_xy);
-  stance.next_leg = next_leg;
-  return make_state_into(config_.robot, path_, stance, out);
-}
-
 bool StepModel::shift_com(const std::array<Eigen::Vector3d, 4>& feet, Leg next_leg,
                           const Eigen::Vector2d& from_xy, Transition& out) const {
-  const double yaw = body_following_feet(config_.robot, feet, from_xy).yaw_rad;
+  // The body's orientation and height follow the feet alone, so they are the
+  // same for every COM position tried below: compute them (and R) once.
+  State& next = out.next;
+  next.stance.p_WF = feet;
+  next.stance.next_leg = next_leg;
+  next.stance.body = body_following_feet(config_.robot, feet, from_xy);
+  next.R_WB =
+      rotation_rpy(next.stance.body.roll_rad, next.stance.body.pitch_rad, next.stance.body.yaw_rad);
+  const auto reachable_at = [&](const Eigen::Vector2d& xy) {
+    next.stance.body.p_WB.head<2>() = xy;
+    return solve_legs(config_.robot, next.stance, next.R_WB, next.q);
+  };
   const Eigen::Vector2d target =
-      com_target(config_.com_rule, feet, next_leg, from_xy, yaw, config_.com);
+      com_target(config_.com_rule, feet, next_leg, from_xy, next.stance.body.yaw_rad, config_.com);
   out.com_fell_back = false;
-  if (place_body(feet, next_leg, target, out.next)) return true;
-  // Fallback: the reachable point nearest the target along the shift.
-  if (!place_body(feet, next_leg, from_xy, out.next)) return false;
-  double lo = 0.0, hi = 1.0;
-  for (int i = 0; i < kFallbackIterations; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    if (place_body(feet, next_leg, from_xy + mid * (target - from_xy), out.next)) {
-      lo = mid;
-    } else {
-      hi = mid;
+  if (!reachable_at(target)) {
+    // Fallback: the reachable point nearest the target along the shift.
+    if (!reachable_at(from_xy)) return false;
+    double lo = 0.0, hi = 1.0;
+    for (int i = 0; i < kFallbackIterations; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (reachable_at(from_xy + mid * (target - from_xy)) ? lo : hi) = mid;
     }
+    out.com_fell_back = true;
+    if (!reachable_at(from_xy + lo * (target - from_xy))) return false;
   }
-  out.com_fell_back = true;
-  return place_body(feet, next_leg, from_xy + lo * (target - from_xy), out.next);
+  complete_state(path_, next);
+  return true;
 }
 
 Transition StepModel::start(const Eigen::Vector2d& p_W_xy, double yaw_rad) const {

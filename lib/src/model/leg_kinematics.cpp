@@ -46,8 +46,11 @@ std::optional<JointAngles> leg_inverse(const RobotModel& robot, const Eigen::Vec
   const double c = (d2 - l1 * l1 - l2 * l2) / (2.0 * l1 * l2);
   if (c > 1.0 || c < -1.0) return std::nullopt;
   const double knee = -std::acos(c);
-  const double flexion =
-      std::atan2(v, u) - std::atan2(l2 * std::sin(knee), l1 + l2 * std::cos(knee));
+  // flexion = atan2(v, u) − atan2(B, A) with B = l2·sin(knee), A = l1 + l2·cos(knee),
+  // folded into one atan2 by the angle-difference identity.
+  const double B = -l2 * std::sqrt(1.0 - c * c);
+  const double A = l1 + l2 * c;
+  const double flexion = std::atan2(v * A - u * B, u * A + v * B);
   JointAngles q{abduction, flexion, knee};
   const JointLimits& l = robot.limits;
   if (!clamp_into(l.abduction_min_rad, l.abduction_max_rad, q[0]) ||

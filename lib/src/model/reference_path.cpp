@@ -23,6 +23,8 @@ ReferencePath::ReferencePath(std::vector<Eigen::Vector2d> points) : points_(std:
       throw Error("reference path: points " + std::to_string(i - 1) + " and " + std::to_string(i) +
                   " coincide");
     cumulative_.push_back(cumulative_.back() + len);
+    const Eigen::Vector2d d = points_[i] - points_[i - 1];
+    segment_yaw_.push_back(std::atan2(d.y(), d.x()));
   }
 }
 
@@ -51,7 +53,7 @@ PathProjection ReferencePath::project(const Eigen::Vector2d& p) const {
       best.arclength_m = cumulative_[i] + t * len;
       best.distance_m = std::sqrt(d2);
       best.signed_distance_m = cross >= 0.0 ? best.distance_m : -best.distance_m;
-      best.tangent_yaw_rad = std::atan2(ab.y(), ab.x());
+      best.tangent_yaw_rad = segment_yaw_[i];
     }
   }
   return best;

@@ -34,6 +34,15 @@ std::optional<State> make_state(const RobotModel& robot, const ReferencePath& pa
 bool make_state_into(const RobotModel& robot, const ReferencePath& path, const Stance& stance,
                      State& out);
 
+/// Joint angles of every leg of `stance` with body orientation `R_WB`; false
+/// when a leg is out of reach (then `q` is partly written).
+bool solve_legs(const RobotModel& robot, const Stance& stance, const Eigen::Matrix3d& R_WB,
+                std::array<JointAngles, 4>& q);
+
+/// Fills the support, path projection and direction errors of `out` from its
+/// stance (the rest of the state must already be set).
+void complete_state(const ReferencePath& path, State& out);
+
 /// R = Rz(yaw)·Ry(pitch)·Rx(roll), built from sines and cosines.
 Eigen::Matrix3d rotation_rpy(double roll_rad, double pitch_rad, double yaw_rad);
 

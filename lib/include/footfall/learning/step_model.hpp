@@ -69,8 +69,6 @@ class StepModel {
   /// falling back along the shift when the target is out of reach.
   bool shift_com(const std::array<Eigen::Vector3d, 4>& feet, Leg next_leg,
                  const Eigen::Vector2d& from_xy, Transition& out) const;
-  bool place_body(const std::array<Eigen::Vector3d, 4>& feet, Leg next_leg,
-                  const Eigen::Vector2d& com_xy, State& out) const;
 
   StepModelConfig config_;
   ReferencePath path_;

@@ -34,7 +34,8 @@ class ReferencePath {
 
  private:
   std::vector<Eigen::Vector2d> points_;
-  std::vector<double> cumulative_;  ///< arclength at each point
+  std::vector<double> cumulative_;   ///< arclength at each point
+  std::vector<double> segment_yaw_;  ///< heading of each segment [rad]
 };
 
 }  // namespace footfall
