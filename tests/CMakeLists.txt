@@ -48,3 +48,4 @@ add_test(NAME cli_tests
          COMMAND ${FOOTFALL_PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 set_tests_properties(cli_tests PROPERTIES
   ENVIRONMENT "FOOTFALL_CLI=$<TARGET_FILE:footfall>;FOOTFALL_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
+add_subdirectory(readme)

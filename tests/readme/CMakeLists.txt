@@ -1,0 +1,11 @@
+# Builds and runs the README's C++ example as written, so it cannot rot.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/README.md)
+file(READ ${PROJECT_SOURCE_DIR}/README.md footfall_readme)
+string(REGEX MATCH "```cpp\n([^`]*)```" footfall_readme_block "${footfall_readme}")
+if(NOT CMAKE_MATCH_1)
+  message(FATAL_ERROR "README.md has no ```cpp example block")
+endif()
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/readme_example.cpp "${CMAKE_MATCH_1}")
+add_executable(readme_example ${CMAKE_CURRENT_BINARY_DIR}/readme_example.cpp)
+target_link_libraries(readme_example PRIVATE footfall::core footfall_warnings)
+add_test(NAME readme_cpp_example COMMAND readme_example)
