@@ -9,6 +9,7 @@ target_include_directories(footfall_test_support INTERFACE ${CMAKE_CURRENT_SOURC
 
 add_executable(footfall_core_tests
   lib/error_test.cpp
+  lib/name_table_test.cpp
   lib/leg_kinematics_test.cpp
   lib/action_grid_test.cpp
   lib/stance_test.cpp

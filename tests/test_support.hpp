@@ -1,10 +1,15 @@
 #pragma once
 // Shared helpers for footfall's tests.
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <fstream>
+#include <initializer_list>
 #include <random>
 #include <string>
+
+#include "footfall/error.hpp"
 
 #include "footfall/learning/step_model.hpp"
 
@@ -38,6 +43,19 @@ inline void write_text(const std::string& path, const std::string& text) {
 inline std::string read_text(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// Expects `f()` to throw footfall::Error whose message holds every needle.
+template <typename F>
+void expect_error(F&& f, std::initializer_list<std::string> needles) {
+  try {
+    f();
+    ADD_FAILURE() << "no footfall::Error thrown";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    for (const auto& needle : needles)
+      EXPECT_NE(what.find(needle), std::string::npos) << "'" << needle << "' not in: " << what;
+  }
 }
 
 /// The flat-ground model the report's experiment uses, with a given COM rule.

@@ -51,14 +51,7 @@ TEST(WeightsIo, SaveThenLoadIsIdentical) {
 
 /// Expects load_weights(path) to throw an Error whose message holds `path` and `needle`.
 void expect_load_error(const std::string& path, const std::string& needle) {
-  try {
-    (void)load_weights(path);
-    ADD_FAILURE() << "no error for " << path;
-  } catch (const Error& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find(path), std::string::npos) << what;
-    EXPECT_NE(what.find(needle), std::string::npos) << what;
-  }
+  testing::expect_error([&] { (void)load_weights(path); }, {path, needle});
 }
 
 std::string replace(std::string text, const std::string& from, const std::string& to) {

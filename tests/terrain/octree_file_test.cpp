@@ -24,14 +24,7 @@ TEST(OctreeFile, LoadsTheCorridorScan) {
 }
 
 void expect_error(const std::string& path, const std::string& needle) {
-  try {
-    (void)read_octree_info(path);
-    ADD_FAILURE() << "no error for " << path;
-  } catch (const Error& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find(path), std::string::npos) << what;
-    EXPECT_NE(what.find(needle), std::string::npos) << what;
-  }
+  footfall::testing::expect_error([&] { (void)read_octree_info(path); }, {path, needle});
 }
 
 TEST(OctreeFile, DamagedFilesAreRefused) {

@@ -4,22 +4,17 @@
 #include <string>
 
 #include "footfall/error.hpp"
+#include "footfall/name_table.hpp"
 
 namespace footfall {
 
 namespace {
-constexpr std::array<std::string_view, 2> kNames{"raw", "scaled"};
-}
+constexpr NameTable<Scaling, 2> kTable{"feature scaling", {"raw", "scaled"}};
+}  // namespace
 
-std::string_view to_string(Scaling scaling) { return kNames[static_cast<std::size_t>(scaling)]; }
-
-Scaling scaling_from_string(std::string_view name) {
-  for (std::size_t i = 0; i < kNames.size(); ++i)
-    if (name == kNames[i]) return static_cast<Scaling>(i);
-  throw Error("unknown feature scaling '" + std::string(name) + "' (expected raw or scaled)");
-}
-
-std::span<const std::string_view> scaling_names() { return kNames; }
+std::string_view to_string(Scaling value) { return kTable.name(value); }
+Scaling scaling_from_string(std::string_view name) { return kTable.parse(name); }
+std::span<const std::string_view> scaling_names() { return kTable.all(); }
 
 double feature_unit(FeatureKind kind, const RobotModel& robot) {
   // DESIGN.md's units for the small robot (0.3 m, 1.5 rad, 0.03 m²), with

@@ -5,12 +5,13 @@
 #include <string>
 
 #include "footfall/error.hpp"
+#include "footfall/name_table.hpp"
 
 namespace footfall {
 
 namespace {
 
-constexpr std::array<std::string_view, 2> kNames{"seed35", "seed23"};
+constexpr NameTable<FeatureSet, 2> kTable{"feature set", {"seed35", "seed23"}};
 constexpr std::array<const char*, 3> kAxes{"x", "y", "z"};
 constexpr std::array<const char*, 3> kJoints{"abduction", "flexion", "knee"};
 
@@ -21,15 +22,9 @@ int tail_start(FeatureSet set) { return has_joints(set) ? 29 : 17; }
 
 }  // namespace
 
-std::string_view to_string(FeatureSet set) { return kNames[static_cast<std::size_t>(set)]; }
-
-FeatureSet feature_set_from_string(std::string_view name) {
-  for (std::size_t i = 0; i < kNames.size(); ++i)
-    if (name == kNames[i]) return static_cast<FeatureSet>(i);
-  throw Error("unknown feature set '" + std::string(name) + "' (expected seed35 or seed23)");
-}
-
-std::span<const std::string_view> feature_set_names() { return kNames; }
+std::string_view to_string(FeatureSet set) { return kTable.name(set); }
+FeatureSet feature_set_from_string(std::string_view name) { return kTable.parse(name); }
+std::span<const std::string_view> feature_set_names() { return kTable.all(); }
 
 int feature_dimension(FeatureSet set) { return tail_start(set) + 6; }
 

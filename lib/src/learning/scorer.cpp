@@ -4,23 +4,16 @@
 #include <string>
 
 #include "footfall/error.hpp"
+#include "footfall/name_table.hpp"
 
 namespace footfall {
 
 namespace {
-constexpr std::array<std::string_view, 2> kTargetNames{"afterstate", "value-only"};
+constexpr NameTable<PolicyTarget, 2> kTargets{"policy target", {"afterstate", "value-only"}};
 }
 
-std::string_view to_string(PolicyTarget target) {
-  return kTargetNames[static_cast<std::size_t>(target)];
-}
-
-PolicyTarget policy_target_from_string(std::string_view name) {
-  for (std::size_t i = 0; i < kTargetNames.size(); ++i)
-    if (name == kTargetNames[i]) return static_cast<PolicyTarget>(i);
-  throw Error("unknown policy target '" + std::string(name) +
-              "' (expected afterstate or value-only)");
-}
+std::string_view to_string(PolicyTarget target) { return kTargets.name(target); }
+PolicyTarget policy_target_from_string(std::string_view name) { return kTargets.parse(name); }
 
 LearnedScorer::LearnedScorer(const ValueFunction& value, double gamma, PolicyTarget target)
     : value_(value), gamma_(gamma), target_(target) {

@@ -4,22 +4,17 @@
 #include <string>
 
 #include "footfall/error.hpp"
+#include "footfall/name_table.hpp"
 
 namespace footfall {
 
 namespace {
-constexpr std::array<std::string_view, 2> kNames{"correct", "seed-literal"};
-}
+constexpr NameTable<UpdateRule, 2> kTable{"update rule", {"correct", "seed-literal"}};
+}  // namespace
 
-std::string_view to_string(UpdateRule rule) { return kNames[static_cast<std::size_t>(rule)]; }
-
-UpdateRule update_rule_from_string(std::string_view name) {
-  for (std::size_t i = 0; i < kNames.size(); ++i)
-    if (name == kNames[i]) return static_cast<UpdateRule>(i);
-  throw Error("unknown update rule '" + std::string(name) + "' (expected correct or seed-literal)");
-}
-
-std::span<const std::string_view> update_rule_names() { return kNames; }
+std::string_view to_string(UpdateRule value) { return kTable.name(value); }
+UpdateRule update_rule_from_string(std::string_view name) { return kTable.parse(name); }
+std::span<const std::string_view> update_rule_names() { return kTable.all(); }
 
 void td0_update(Eigen::Ref<Eigen::VectorXd> w, const FeatureVector& phi, double delta, double alpha,
                 UpdateRule rule) {

@@ -4,24 +4,18 @@
 #include <string>
 
 #include "footfall/error.hpp"
+#include "footfall/name_table.hpp"
 #include "footfall/stability/support_triangle.hpp"
 
 namespace footfall {
 
 namespace {
-constexpr std::array<std::string_view, 3> kNames{"fixed", "centroid", "incentre"};
-}
+constexpr NameTable<ComRule, 3> kTable{"COM rule", {"fixed", "centroid", "incentre"}};
+}  // namespace
 
-std::string_view to_string(ComRule rule) { return kNames[static_cast<std::size_t>(rule)]; }
-
-ComRule com_rule_from_string(std::string_view name) {
-  for (std::size_t i = 0; i < kNames.size(); ++i)
-    if (name == kNames[i]) return static_cast<ComRule>(i);
-  throw Error("unknown COM rule '" + std::string(name) +
-              "' (expected fixed, centroid or incentre)");
-}
-
-std::span<const std::string_view> com_rule_names() { return kNames; }
+std::string_view to_string(ComRule value) { return kTable.name(value); }
+ComRule com_rule_from_string(std::string_view name) { return kTable.parse(name); }
+std::span<const std::string_view> com_rule_names() { return kTable.all(); }
 
 Eigen::Vector2d com_target(ComRule rule, const std::array<Eigen::Vector3d, 4>& p_WF, Leg next_leg,
                            const Eigen::Vector2d& com_xy, double yaw_rad,
