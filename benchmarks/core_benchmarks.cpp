@@ -63,10 +63,11 @@ State walked_state(const StepModel& model, const ValueFunction& value, int steps
   return s;
 }
 
+/// The value the report experiment's row (c)/(d) learns: 100 trajectories, seed 1.
 ValueFunction trained_value(const StepModel& model) {
   TrainOptions t;
-  t.trajectories = 20;
-  t.step_cap = 200;
+  t.trajectories = 100;
+  t.seed = 1;
   return train_td0(model, t).value;
 }
 
@@ -106,8 +107,9 @@ void BM_OneTransition(benchmark::State& state) {
 }
 BENCHMARK(BM_OneTransition);
 
-/// One greedy step: every one of the 70 actions stepped, scored by the learned
-/// value (features, scaling, dot product) and the best kept.
+/// One greedy step 40 steps into a learned walk: every one of the 70 actions
+/// stepped, the feasible ones scored by the learned value (features, scaling,
+/// dot product), the best kept. The cost grows with the feasible count.
 void BM_GreedyStep(benchmark::State& state) {
   const auto rule = static_cast<ComRule>(state.range(0));
   const StepModel model = bench_model(rule);
@@ -116,11 +118,38 @@ void BM_GreedyStep(benchmark::State& state) {
   const State s = walked_state(model, value, 40);
   Rng rng(1);
   Transition chosen, scratch;
+  int feasible = 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(choose_action(model, s, scorer, {}, rng, chosen, scratch));
+    const Choice c = choose_action(model, s, scorer, {}, rng, chosen, scratch);
+    benchmark::DoNotOptimize(c);
+    feasible = c.feasible;
   }
+  state.counters["feasible"] = feasible;
   state.SetLabel(std::string(to_string(rule)));
 }
+/// The worst case: the start stance, where almost every action is feasible.
+void BM_GreedyStepAtStart(benchmark::State& state) {
+  const auto rule = static_cast<ComRule>(state.range(0));
+  const StepModel model = bench_model(rule);
+  const ValueFunction value = trained_value(model);
+  const LearnedScorer scorer(value, 0.95, PolicyTarget::kAfterstate);
+  const State s = model.start().next;
+  Rng rng(1);
+  Transition chosen, scratch;
+  int feasible = 0;
+  for (auto _ : state) {
+    const Choice c = choose_action(model, s, scorer, {}, rng, chosen, scratch);
+    benchmark::DoNotOptimize(c);
+    feasible = c.feasible;
+  }
+  state.counters["feasible"] = feasible;
+  state.SetLabel(std::string(to_string(rule)));
+}
+BENCHMARK(BM_GreedyStepAtStart)
+    ->Arg(static_cast<int>(ComRule::kFixed))
+    ->Arg(static_cast<int>(ComRule::kIncentre))
+    ->Unit(benchmark::kMicrosecond);
+
 BENCHMARK(BM_GreedyStep)
     ->Arg(static_cast<int>(ComRule::kFixed))
     ->Arg(static_cast<int>(ComRule::kIncentre))

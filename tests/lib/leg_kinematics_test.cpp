@@ -1,5 +1,7 @@
 #include "footfall/model/leg_kinematics.hpp"
 
+#include "footfall/model/rng.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -78,6 +80,43 @@ TEST(LegKinematics, FootUnderHipClosedForm) {
   EXPECT_NEAR((*q)[0], 0.0, 1e-15);
   EXPECT_NEAR((*q)[2], knee, 1e-12);
   EXPECT_NEAR((*q)[1], -knee / 2.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace footfall
+
+namespace footfall {
+namespace {
+
+// LegReach must give leg_inverse's answer, without trigonometry, for points
+// all over (and beyond) the workspace. Disagreement is allowed only within a
+// hair of a joint limit, where the two sides round differently.
+TEST(LegReach, AgreesWithInverseKinematics) {
+  for (const RobotModel& robot : {robot_preset("small"), robot_preset("medium")}) {
+    const LegReach reach(robot);
+    Rng rng(42);
+    const double L = robot.leg_length_m();
+    int feasible = 0;
+    for (int i = 0; i < 200000; ++i) {
+      const Eigen::Vector3d p{(rng.uniform01() * 2 - 1) * L, (rng.uniform01() * 2 - 1) * L,
+                              (rng.uniform01() * 2 - 1) * L};
+      const bool ik = leg_inverse(robot, p).has_value();
+      feasible += ik ? 1 : 0;
+      EXPECT_EQ(reach.reachable(p), ik) << robot.name << " " << p.transpose();
+    }
+    EXPECT_GT(feasible, 10000) << robot.name;  // the sample covers the workspace
+  }
+}
+
+TEST(LegReach, RejectsWhatIkRejects) {
+  const RobotModel robot;
+  const LegReach reach(robot);
+  EXPECT_FALSE(reach.reachable({0.0, 0.0, -(robot.leg_length_m() + 1e-6)}));
+  EXPECT_FALSE(reach.reachable({0.0, 0.2, -0.1}));  // abduction beyond 0.6 rad
+  EXPECT_FALSE(reach.reachable({0.0, 0.0, 0.1}));   // above the hip
+  EXPECT_FALSE(reach.reachable({std::nan(""), 0.0, -0.2}));
+  EXPECT_TRUE(reach.reachable({0.0, 0.0, -0.22}));
+  EXPECT_TRUE(reach.reachable({0.1, 0.03, -0.2}));
 }
 
 }  // namespace

@@ -11,7 +11,7 @@ constexpr int kFallbackIterations = 12;  // bisection along the shift: 2^-12 of 
 }
 
 StepModel::StepModel(StepModelConfig config, ReferencePath path)
-    : config_(std::move(config)), path_(std::move(path)) {
+    : config_(std::move(config)), path_(std::move(path)), reach_(config_.robot) {
   config_.robot.validate();
   config_.grid.validate();
   FOOTFALL_CHECK(std::isfinite(config_.com.fixed_step_m), config_.com.fixed_step_m);
@@ -19,6 +19,16 @@ StepModel::StepModel(StepModelConfig config, ReferencePath path)
       std::isfinite(config_.reward.fall_reward) && std::isfinite(config_.reward.stuck_reward) &&
           std::isfinite(config_.reward.fall_epsilon_m) && config_.reward.fall_epsilon_m >= 0.0,
       config_.reward.fall_reward, config_.reward.stuck_reward, config_.reward.fall_epsilon_m);
+}
+
+bool StepModel::legs_reach(const Stance& stance, const Eigen::Matrix3d& R_WB) const {
+  for (Leg leg : kLegs) {
+    const Eigen::Vector2d h = config_.robot.hip_B(leg);
+    const Eigen::Vector3d p_HF = R_WB.transpose() * (stance.foot(leg) - stance.body.p_WB) -
+                                 Eigen::Vector3d(h.x(), h.y(), 0.0);
+    if (!reach_.reachable(p_HF)) return false;
+  }
+  return true;
 }
 
 bool StepModel::shift_com(const std::array<Eigen::Vector3d, 4>& feet, Leg next_leg,
@@ -31,14 +41,23 @@ bool StepModel::shift_com(const std::array<Eigen::Vector3d, 4>& feet, Leg next_l
   next.stance.body = body_following_feet(config_.robot, feet, from_xy);
   next.R_WB =
       rotation_rpy(next.stance.body.roll_rad, next.stance.body.pitch_rad, next.stance.body.yaw_rad);
-  const auto reachable_at = [&](const Eigen::Vector2d& xy) {
+  const auto reachable_at = [&](const Eigen::Vector2d& xy) {  // a probe: no joint angles
+    next.stance.body.p_WB.head<2>() = xy;
+    return legs_reach(next.stance, next.R_WB);
+  };
+  const auto solve_at = [&](const Eigen::Vector2d& xy) {
     next.stance.body.p_WB.head<2>() = xy;
     return solve_legs(config_.robot, next.stance, next.R_WB, next.q);
   };
+  // Heading (cos yaw, sin yaw): for a level body it is R's first column.
+  const double yaw = next.stance.body.yaw_rad;
+  const Eigen::Vector2d heading = next.stance.body.pitch_rad == 0.0
+                                      ? Eigen::Vector2d(next.R_WB(0, 0), next.R_WB(1, 0))
+                                      : Eigen::Vector2d(std::cos(yaw), std::sin(yaw));
   const Eigen::Vector2d target =
-      com_target(config_.com_rule, feet, next_leg, from_xy, next.stance.body.yaw_rad, config_.com);
+      com_target(config_.com_rule, feet, next_leg, from_xy, heading, config_.com);
   out.com_fell_back = false;
-  if (!reachable_at(target)) {
+  if (!solve_at(target)) {
     // Fallback: the reachable point nearest the target along the shift.
     if (!reachable_at(from_xy)) return false;
     double lo = 0.0, hi = 1.0;
@@ -47,7 +66,7 @@ bool StepModel::shift_com(const std::array<Eigen::Vector3d, 4>& feet, Leg next_l
       (reachable_at(from_xy + mid * (target - from_xy)) ? lo : hi) = mid;
     }
     out.com_fell_back = true;
-    if (!reachable_at(from_xy + lo * (target - from_xy))) return false;
+    if (!solve_at(from_xy + lo * (target - from_xy))) return false;
   }
   complete_state(path_, next);
   return true;
@@ -74,8 +93,10 @@ StepOutcome StepModel::step(const State& s, int a, Transition& out) const {
   out.outcome = StepOutcome::kInfeasible;
   const Leg leg = s.stance.next_leg;
   const Eigen::Vector2d d_B = config_.grid.offset_B_unchecked(a);
-  const double yaw = s.stance.body.yaw_rad;
-  const double c = std::cos(yaw), sn = std::sin(yaw);
+  // Heading (cos yaw, sin yaw): for a level body it is R's first column.
+  const bool level = s.stance.body.pitch_rad == 0.0;
+  const double c = level ? s.R_WB(0, 0) : std::cos(s.stance.body.yaw_rad);
+  const double sn = level ? s.R_WB(1, 0) : std::sin(s.stance.body.yaw_rad);
   Eigen::Vector3d target = s.stance.foot(leg);
   target.x() += c * d_B.x() - sn * d_B.y();
   target.y() += sn * d_B.x() + c * d_B.y();
@@ -83,7 +104,7 @@ StepOutcome StepModel::step(const State& s, int a, Transition& out) const {
   // The swing leg must reach its target from the body pose before the shift.
   const Eigen::Vector2d h = config_.robot.hip_B(leg);
   const Eigen::Vector3d p_WH = s.stance.body.p_WB + s.R_WB * Eigen::Vector3d(h.x(), h.y(), 0.0);
-  if (!leg_inverse(config_.robot, s.R_WB.transpose() * (target - p_WH))) return out.outcome;
+  if (!reach_.reachable(s.R_WB.transpose() * (target - p_WH))) return out.outcome;
 
   std::array<Eigen::Vector3d, 4> feet = s.stance.p_WF;
   feet[index(leg)] = target;

@@ -60,4 +60,53 @@ std::optional<JointAngles> leg_inverse(const RobotModel& robot, const Eigen::Vec
   return q;
 }
 
+namespace {
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
+}  // namespace
+
+LegReach::LegReach(const RobotModel& robot)
+    : l1_(robot.thigh_length_m),
+      l2_(robot.shank_length_m),
+      reach2_(robot.leg_length_m() * robot.leg_length_m()),
+      robot_(robot) {
+  const JointLimits& l = robot.limits;
+  constexpr double kHalfPi = 1.5707963267948966;
+  fast_abduction_ = l.abduction_min_rad > -kHalfPi && l.abduction_max_rad < kHalfPi;
+  tan_abd_min_ = std::tan(l.abduction_min_rad - kLimitTolerance_rad);
+  tan_abd_max_ = std::tan(l.abduction_max_rad + kLimitTolerance_rad);
+  // knee = −acos(c) ∈ [lo, hi] ≤ 0  ⇔  c ∈ [cos(lo), cos(hi)] (acos decreases).
+  cos_knee_lo_ = std::cos(std::min(0.0, l.knee_min_rad - kLimitTolerance_rad));
+  cos_knee_hi_ = std::cos(std::min(0.0, l.knee_max_rad + kLimitTolerance_rad));
+  const double f0 = l.flexion_min_rad - kLimitTolerance_rad;
+  const double f1 = l.flexion_max_rad + kLimitTolerance_rad;
+  flex_min_dir_ = {std::cos(f0), std::sin(f0)};
+  flex_max_dir_ = {std::cos(f1), std::sin(f1)};
+  flex_span_ge_pi_ = f1 - f0 >= 3.141592653589793;
+}
+
+bool LegReach::reachable(const Eigen::Vector3d& p_HF) const {
+  const double r2 = p_HF.y() * p_HF.y() + p_HF.z() * p_HF.z();
+  const double d2 = p_HF.x() * p_HF.x() + r2;
+  if (!(d2 <= reach2_) || r2 <= 0.0) return false;
+  if (!fast_abduction_) return leg_inverse(robot_, p_HF).has_value();
+  // abduction = atan2(y, −z) within (−π/2, π/2) limits: the foot is below the
+  // hip and y / (−z) lies between the tangents of the limits.
+  const double down = -p_HF.z();
+  if (!(down > 0.0) || p_HF.y() < tan_abd_min_ * down || p_HF.y() > tan_abd_max_ * down)
+    return false;
+  const double c = (d2 - l1_ * l1_ - l2_ * l2_) / (2.0 * l1_ * l2_);
+  if (c < cos_knee_lo_ || c > cos_knee_hi_ || c > 1.0 || c < -1.0) return false;
+  // flexion = atan2(n, d) as in leg_inverse; test the direction (d, n) against the arc.
+  const double u = std::sqrt(r2);
+  const double v = -p_HF.x();
+  const double B = -l2_ * std::sqrt(1.0 - c * c);
+  const double A = l1_ + l2_ * c;
+  const Eigen::Vector2d dir(u * A + v * B, v * A - u * B);
+  if (flex_span_ge_pi_)  // outside the limits = strictly inside the complementary arc
+    return !(cross(flex_max_dir_, dir) > 0.0 && cross(dir, flex_min_dir_) > 0.0);
+  return cross(flex_min_dir_, dir) >= 0.0 && cross(dir, flex_max_dir_) >= 0.0;
+}
+
 }  // namespace footfall

@@ -76,6 +76,7 @@ Stance nominal_stance(const RobotModel& robot, const Eigen::Vector2d& p_W_xy, do
 
 double wrap_angle(double angle_rad) {
   constexpr double kPi = std::numbers::pi;
+  if (angle_rad > -kPi && angle_rad <= kPi) return angle_rad;  // already wrapped: exact
   double a = std::fmod(angle_rad + kPi, 2.0 * kPi);
   if (a <= 0.0) a += 2.0 * kPi;
   return a - kPi;

@@ -18,11 +18,11 @@ ComRule com_rule_from_string(std::string_view name) { return kTable.parse(name);
 std::span<const std::string_view> com_rule_names() { return kTable.all(); }
 
 Eigen::Vector2d com_target(ComRule rule, const std::array<Eigen::Vector3d, 4>& p_WF, Leg next_leg,
-                           const Eigen::Vector2d& com_xy, double yaw_rad,
+                           const Eigen::Vector2d& com_xy, const Eigen::Vector2d& heading,
                            const ComRuleOptions& options) {
   switch (rule) {
     case ComRule::kFixed:
-      return com_xy + options.fixed_step_m * Eigen::Vector2d(std::cos(yaw_rad), std::sin(yaw_rad));
+      return com_xy + options.fixed_step_m * heading;
     case ComRule::kCentroid: {
       const auto t = support_triangle(p_WF, next_leg);
       return triangle_centroid(t[0], t[1], t[2]);

@@ -70,8 +70,12 @@ class StepModel {
   bool shift_com(const std::array<Eigen::Vector3d, 4>& feet, Leg next_leg,
                  const Eigen::Vector2d& from_xy, Transition& out) const;
 
+  /// True when every leg of `stance` reaches its foot (no trig; no angles).
+  bool legs_reach(const Stance& stance, const Eigen::Matrix3d& R_WB) const;
+
   StepModelConfig config_;
   ReferencePath path_;
+  LegReach reach_;
 };
 
 }  // namespace footfall

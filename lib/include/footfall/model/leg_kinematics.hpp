@@ -31,4 +31,22 @@ bool within_limits(const RobotModel& robot, const JointAngles& q);
 /// that rounding puts just outside a limit is clamped onto it).
 std::optional<JointAngles> leg_inverse(const RobotModel& robot, const Eigen::Vector3d& p_HF);
 
+/// Answers "would leg_inverse find a solution?" without trigonometry, for the
+/// step loop's many feasibility probes. Built once per robot. Agrees with
+/// leg_inverse except within ~1e-9 of a limit.
+class LegReach {
+ public:
+  explicit LegReach(const RobotModel& robot);
+  bool reachable(const Eigen::Vector3d& p_HF) const;
+
+ private:
+  double l1_, l2_, reach2_;
+  bool fast_abduction_;  ///< both abduction limits inside (−π/2, π/2)
+  double tan_abd_min_, tan_abd_max_;
+  double cos_knee_lo_, cos_knee_hi_;             ///< c = cos(knee) must lie in [lo, hi]
+  Eigen::Vector2d flex_min_dir_, flex_max_dir_;  ///< (cos, sin) of the flexion limits
+  bool flex_span_ge_pi_;
+  RobotModel robot_;  ///< for the slow path
+};
+
 }  // namespace footfall

@@ -29,9 +29,9 @@ struct ComRuleOptions {
 
 /// The point (x-y in W) a rule moves the COM to, before any reach fallback.
 /// @param p_WF feet after the foot has landed; @param next_leg the leg that lifts
-/// next; @param com_xy current COM; @param yaw_rad body heading.
+/// next; @param com_xy current COM; @param heading unit vector (cos yaw, sin yaw).
 Eigen::Vector2d com_target(ComRule rule, const std::array<Eigen::Vector3d, 4>& p_WF, Leg next_leg,
-                           const Eigen::Vector2d& com_xy, double yaw_rad,
+                           const Eigen::Vector2d& com_xy, const Eigen::Vector2d& heading,
                            const ComRuleOptions& options);
 
 }  // namespace footfall
