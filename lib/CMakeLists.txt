@@ -27,7 +27,9 @@ add_library(footfall_core SHARED
   src/model/rng.cpp
   src/model/robot_model.cpp
   src/model/stance.cpp
+  src/stability/com_refine.cpp
   src/stability/com_rule.cpp
+  src/stability/nlopt_adapter.cpp
   src/stability/support_polygon.cpp
   src/versions.cpp
 )

@@ -16,6 +16,7 @@ add_executable(footfall_core_tests
   lib/reference_path_test.cpp
   lib/support_polygon_test.cpp
   lib/com_rule_test.cpp
+  lib/com_refine_test.cpp
   lib/step_model_test.cpp
   lib/features_test.cpp
   lib/td0_test.cpp

@@ -15,6 +15,11 @@ StepModel::StepModel(StepModelConfig config, ReferencePath path)
   config_.robot.validate();
   config_.grid.validate();
   FOOTFALL_CHECK(std::isfinite(config_.com.fixed_step_m), config_.com.fixed_step_m);
+  const RefineOptions& r = config_.refine;
+  FOOTFALL_CHECK(
+      r.pull_weight_per_m >= 0.0 && std::isfinite(r.pull_weight_per_m) && r.reach_slack > 0.0 &&
+          r.reach_slack <= 1.0 && r.nominal_step_cells >= 0 && r.solver.max_evaluations > 0,
+      r.pull_weight_per_m, r.reach_slack, r.nominal_step_cells, r.solver.max_evaluations);
   FOOTFALL_CHECK(
       std::isfinite(config_.reward.fall_reward) && std::isfinite(config_.reward.stuck_reward) &&
           std::isfinite(config_.reward.fall_epsilon_m) && config_.reward.fall_epsilon_m >= 0.0,
@@ -32,7 +37,7 @@ bool StepModel::legs_reach(const Stance& stance, const Eigen::Matrix3d& R_WB) co
 }
 
 bool StepModel::shift_com(const std::array<Eigen::Vector3d, 4>& feet, Leg next_leg,
-                          const Eigen::Vector2d& from_xy, Transition& out) const {
+                          const Eigen::Vector2d& from_xy, Transition& out, StepPass pass) const {
   // The body's orientation and height follow the feet alone, so they are the
   // same for every COM position tried below: compute them (and R) once.
   State& next = out.next;
@@ -54,8 +59,21 @@ bool StepModel::shift_com(const std::array<Eigen::Vector3d, 4>& feet, Leg next_l
   const Eigen::Vector2d heading = next.stance.body.pitch_rad == 0.0
                                       ? Eigen::Vector2d(next.R_WB(0, 0), next.R_WB(1, 0))
                                       : Eigen::Vector2d(std::cos(yaw), std::sin(yaw));
-  const Eigen::Vector2d target =
-      com_target(config_.com_rule, feet, next_leg, from_xy, heading, config_.com);
+  Eigen::Vector2d target;
+  out.refine_fell_back = false;
+  if (config_.com_rule == ComRule::kRefine && pass == StepPass::kFull) {
+    // The nominal body position: over the feet's centroid, on the path.
+    Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+    for (const auto& f : feet) centroid += 0.25 * f.head<2>();
+    const ComShiftInput in = make_com_shift_input(
+        config_.robot, feet, next_leg, next.R_WB, next.stance.body.p_WB.z(), heading, from_xy,
+        path_.project(centroid).point, config_.grid.cell_m, config_.refine);
+    const ComRefinement r = refine_com(in, config_.refine);
+    target = r.com_xy;
+    out.refine_fell_back = r.fell_back;
+  } else {
+    target = com_target(config_.com_rule, feet, next_leg, from_xy, heading, config_.com);
+  }
   out.com_fell_back = false;
   if (!solve_at(target)) {
     // Fallback: the reachable point nearest the target along the shift.
@@ -75,7 +93,7 @@ bool StepModel::shift_com(const std::array<Eigen::Vector3d, 4>& feet, Leg next_l
 Transition StepModel::start(const Eigen::Vector2d& p_W_xy, double yaw_rad) const {
   const Stance nominal = nominal_stance(config_.robot, p_W_xy, yaw_rad, 0.0, config_.first_leg);
   Transition t;
-  if (!shift_com(nominal.p_WF, config_.first_leg, p_W_xy, t))
+  if (!shift_com(nominal.p_WF, config_.first_leg, p_W_xy, t, StepPass::kFull))
     throw Error("start pose: the robot cannot stand with its feet under its hips");
   t.outcome = is_fall(t.next, config_.reward) ? StepOutcome::kFall : StepOutcome::kStable;
   t.reward = step_reward(t.next, config_.reward);
@@ -88,7 +106,7 @@ Transition StepModel::start() const {
   return start(pts[0], std::atan2(d.y(), d.x()));
 }
 
-StepOutcome StepModel::step(const State& s, int a, Transition& out) const {
+StepOutcome StepModel::step(const State& s, int a, Transition& out, StepPass pass) const {
   out.action = a;
   out.outcome = StepOutcome::kInfeasible;
   const Leg leg = s.stance.next_leg;
@@ -108,7 +126,7 @@ StepOutcome StepModel::step(const State& s, int a, Transition& out) const {
 
   std::array<Eigen::Vector3d, 4> feet = s.stance.p_WF;
   feet[index(leg)] = target;
-  if (!shift_com(feet, next_in_sequence(leg), s.stance.body.p_WB.head<2>(), out))
+  if (!shift_com(feet, next_in_sequence(leg), s.stance.body.p_WB.head<2>(), out, pass))
     return out.outcome;
   out.outcome = is_fall(out.next, config_.reward) ? StepOutcome::kFall : StepOutcome::kStable;
   out.reward = step_reward(out.next, config_.reward);

@@ -10,7 +10,7 @@
 namespace footfall {
 
 namespace {
-constexpr NameTable<ComRule, 3> kTable{"COM rule", {"fixed", "centroid", "incentre"}};
+constexpr NameTable<ComRule, 4> kTable{"COM rule", {"fixed", "centroid", "incentre", "refine"}};
 }  // namespace
 
 std::string_view to_string(ComRule value) { return kTable.name(value); }
@@ -27,7 +27,8 @@ Eigen::Vector2d com_target(ComRule rule, const std::array<Eigen::Vector3d, 4>& p
       const auto t = support_triangle(p_WF, next_leg);
       return triangle_centroid(t[0], t[1], t[2]);
     }
-    case ComRule::kIncentre: {
+    case ComRule::kIncentre:
+    case ComRule::kRefine: {
       const auto t = support_triangle(p_WF, next_leg);
       return triangle_incentre(t[0], t[1], t[2]);
     }

@@ -92,6 +92,17 @@ Support polygon_support(std::span<const Eigen::Vector2d> feet, const Eigen::Vect
       .margin_m = ccw_margin(hull, n, to_cgal(p)), .area_m2 = 0.5 * area2, .degenerate = false};
 }
 
+int convex_hull(std::span<const Eigen::Vector2d> pts, std::array<Eigen::Vector2d, 8>& hull) {
+  if (pts.size() > 8)
+    throw Error("convex hull: at most 8 points, got " + std::to_string(pts.size()));
+  std::array<Point, 8> in{}, out{};
+  for (std::size_t i = 0; i < pts.size(); ++i) in[i] = to_cgal(pts[i]);
+  const auto end = CGAL::convex_hull_2(in.begin(), in.begin() + pts.size(), out.begin());
+  const int n = static_cast<int>(end - out.begin());
+  for (int i = 0; i < n; ++i) hull[i] = {out[i].x(), out[i].y()};
+  return n;
+}
+
 Eigen::Vector2d triangle_centroid(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
                                   const Eigen::Vector2d& c) {
   return (a + b + c) / 3.0;

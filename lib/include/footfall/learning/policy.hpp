@@ -11,6 +11,9 @@ namespace footfall {
 struct PolicyOptions {
   double epsilon{0.0};          ///< probability of a uniform feasible action
   double tie_tolerance{1e-12};  ///< scores this close tie; the RNG breaks ties
+  /// Under the `refine` COM rule: rank all actions with the cheap screening
+  /// step (incentre target), then run the NLopt refinement on the best k only.
+  int refine_top_k{4};
 };
 
 /// What the policy chose.
@@ -24,6 +27,9 @@ struct Choice {
 /// Scores every feasible action from `s` and writes the chosen one's
 /// transition into `chosen`; `scratch` is working space. One uniform draw is
 /// made for ε (always, so streams do not depend on ε), plus draws for ties.
+/// Under `refine`, actions are screened first and only the best
+/// `refine_top_k` (or the explored one) are refined; if none of those stays
+/// feasible, the rest are tried in screening order.
 Choice choose_action(const StepModel& model, const State& s, const Scorer& scorer,
                      const PolicyOptions& options, Rng& rng, Transition& chosen,
                      Transition& scratch);

@@ -10,6 +10,7 @@
 #include "footfall/model/action_grid.hpp"
 #include "footfall/model/reference_path.hpp"
 #include "footfall/model/robot_model.hpp"
+#include "footfall/stability/com_refine.hpp"
 #include "footfall/stability/com_rule.hpp"
 
 namespace footfall {
@@ -20,6 +21,7 @@ struct StepModelConfig {
   ActionGrid grid{};
   ComRule com_rule{ComRule::kIncentre};
   ComRuleOptions com{};
+  RefineOptions refine{};  ///< the `refine` rule's problem and solver settings
   RewardOptions reward{};
   /// The crawl 1-4-2-3 is cyclic; it starts at a hind leg (LH, then LF, RH,
   /// RF) so that a forward COM shift, as the `fixed` rule makes, starts inside
@@ -40,8 +42,15 @@ struct Transition {
   State next{};
   double reward{0.0};
   StepOutcome outcome{StepOutcome::kInfeasible};
-  bool com_fell_back{false};  ///< the rule's target was out of reach; a nearer point was used
+  bool com_fell_back{false};     ///< the rule's target was out of reach; a nearer point was used
+  bool refine_fell_back{false};  ///< `refine` kept a warm-start point, not the solver's
   int action{-1};
+};
+
+/// How much work a step does for the `refine` rule.
+enum class StepPass : std::uint8_t {
+  kFull,    ///< the rule as named (NLopt for `refine`)
+  kScreen,  ///< a cheap stand-in for ranking: `refine` uses the incentre target
 };
 
 /// The step transition on flat ground. Const and reentrant.
@@ -57,8 +66,9 @@ class StepModel {
   /// The start at the path's first point, facing along it.
   Transition start() const;
 
-  /// Takes action `a` from `s` and writes the result into `out` (no allocation).
-  StepOutcome step(const State& s, int a, Transition& out) const;
+  /// Takes action `a` from `s` and writes the result into `out` (no
+  /// allocation, except inside NLopt for a full `refine` step).
+  StepOutcome step(const State& s, int a, Transition& out, StepPass pass = StepPass::kFull) const;
 
   const StepModelConfig& config() const { return config_; }
   const ReferencePath& path() const { return path_; }
@@ -68,7 +78,7 @@ class StepModel {
   /// Moves the COM of `out.next` from `from_xy` toward the rule's target,
   /// falling back along the shift when the target is out of reach.
   bool shift_com(const std::array<Eigen::Vector3d, 4>& feet, Leg next_leg,
-                 const Eigen::Vector2d& from_xy, Transition& out) const;
+                 const Eigen::Vector2d& from_xy, Transition& out, StepPass pass) const;
 
   /// True when every leg of `stance` reaches its foot (no trig; no angles).
   bool legs_reach(const Stance& stance, const Eigen::Matrix3d& R_WB) const;

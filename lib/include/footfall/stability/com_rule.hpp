@@ -16,6 +16,7 @@ enum class ComRule : std::uint8_t {
   kFixed,     ///< "fixed": the report's +1 cm forward along the heading each step
   kCentroid,  ///< "centroid": to the centroid of the next support triangle
   kIncentre,  ///< "incentre": to the incentre of the next support triangle
+  kRefine,    ///< "refine": NLopt max–min over the next two triangles (com_refine.hpp)
 };
 
 std::string_view to_string(ComRule rule);
@@ -28,6 +29,8 @@ struct ComRuleOptions {
 };
 
 /// The point (x-y in W) a rule moves the COM to, before any reach fallback.
+/// For `refine` this is its screening target, the incentre; the refined point
+/// itself needs the robot and comes from refine_com (StepModel does both).
 /// @param p_WF feet after the foot has landed; @param next_leg the leg that lifts
 /// next; @param com_xy current COM; @param heading unit vector (cos yaw, sin yaw).
 Eigen::Vector2d com_target(ComRule rule, const std::array<Eigen::Vector3d, 4>& p_WF, Leg next_leg,

@@ -4,6 +4,7 @@
 /// Signs are decided with CGAL's exact predicates; magnitudes are doubles.
 
 #include <Eigen/Core>
+#include <array>
 #include <span>
 
 namespace footfall {
@@ -30,6 +31,10 @@ Support triangle_support(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
 /// Convex hull of `feet` (three or more points) seen from `p`. Interior
 /// feet are dropped. @throws Error for fewer than three points.
 Support polygon_support(std::span<const Eigen::Vector2d> feet, const Eigen::Vector2d& p);
+
+/// Convex hull of `pts` (up to 8) in counter-clockwise order, written into
+/// `hull`; returns the vertex count (< 3 for collinear points).
+int convex_hull(std::span<const Eigen::Vector2d> pts, std::array<Eigen::Vector2d, 8>& hull);
 
 /// Centroid of triangle (a, b, c).
 Eigen::Vector2d triangle_centroid(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
