@@ -4,12 +4,15 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <vector>
 
 #include "footfall/learning/features.hpp"
 #include "footfall/learning/policy.hpp"
 #include "footfall/learning/trainer.hpp"
 #include "footfall/model/rng.hpp"
+#include "footfall/model/stance.hpp"
+#include "footfall/stability/com_refine.hpp"
 #include "footfall/stability/support_polygon.hpp"
 
 namespace footfall {
@@ -154,6 +157,83 @@ BENCHMARK(BM_GreedyStep)
     ->Arg(static_cast<int>(ComRule::kFixed))
     ->Arg(static_cast<int>(ComRule::kIncentre))
     ->Unit(benchmark::kMicrosecond);
+
+/// One `refine` solve (SLSQP from the incentre) for the stance after a foot
+/// landed, 40 steps into a learned walk under `refine`.
+void BM_RefineCom(benchmark::State& state) {
+  const StepModel model = bench_model(ComRule::kRefine);
+  const State s = walked_state(model, trained_value(model), 40);
+  const RobotModel& robot = model.config().robot;
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  for (const auto& f : s.stance.p_WF) centroid += 0.25 * f.head<2>();
+  const Eigen::Vector2d heading(s.R_WB(0, 0), s.R_WB(1, 0));
+  const ComShiftInput in = make_com_shift_input(
+      robot, s.stance.p_WF, s.stance.next_leg, s.R_WB, s.stance.body.p_WB.z(), heading,
+      s.stance.body.p_WB.head<2>(), centroid, model.config().grid.cell_m, model.config().refine);
+  int evaluations = 0;
+  for (auto _ : state) {
+    const ComRefinement r = refine_com(in, model.config().refine);
+    benchmark::DoNotOptimize(r);
+    evaluations = r.evaluations;
+  }
+  state.counters["evaluations"] = evaluations;
+  state.SetLabel("SLSQP");
+}
+BENCHMARK(BM_RefineCom)->Unit(benchmark::kMicrosecond);
+
+/// `refine` over 64 random stances (feet up to 6 cm from under their hips,
+/// shifted 5 cm forward), cycled: the solver works harder where reach binds.
+void BM_RefineComRandom(benchmark::State& state) {
+  const RobotModel robot;
+  const RefineOptions options;
+  Rng rng(3);
+  std::vector<ComShiftInput> inputs;
+  while (inputs.size() < 64) {
+    std::array<Eigen::Vector3d, 4> feet;
+    Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+    for (Leg leg : kLegs) {
+      const Eigen::Vector2d h = robot.hip_B(leg);
+      feet[index(leg)] = {h.x() + 0.12 * (rng.uniform01() - 0.5) + 0.05,
+                          h.y() + 0.06 * (rng.uniform01() - 0.5), 0.0};
+      centroid += 0.25 * feet[index(leg)].head<2>();
+    }
+    const BodyPose pose = body_following_feet(robot, feet, centroid);
+    inputs.push_back(make_com_shift_input(
+        robot, feet, kLegs[rng.uniform_int(4)], pose.R_WB(), pose.p_WB.z(),
+        {std::cos(pose.yaw_rad), std::sin(pose.yaw_rad)}, centroid, centroid, 0.02, options));
+  }
+  std::size_t i = 0;
+  long evaluations = 0, solves = 0;
+  for (auto _ : state) {
+    const ComRefinement r = refine_com(inputs[i++ & 63], options);
+    benchmark::DoNotOptimize(r);
+    evaluations += r.evaluations;
+    ++solves;
+  }
+  state.counters["mean_evaluations"] =
+      static_cast<double>(evaluations) / static_cast<double>(solves);
+}
+BENCHMARK(BM_RefineComRandom)->Unit(benchmark::kMicrosecond);
+
+/// A greedy step under `refine`: 70 actions screened with the incentre
+/// target, the best four refined with NLopt.
+void BM_GreedyStepRefine(benchmark::State& state) {
+  const StepModel model = bench_model(ComRule::kRefine);
+  const ValueFunction value = trained_value(model);
+  const LearnedScorer scorer(value, 0.95, PolicyTarget::kAfterstate);
+  const State s = walked_state(model, value, 40);
+  Rng rng(1);
+  Transition chosen, scratch;
+  int feasible = 0;
+  for (auto _ : state) {
+    const Choice c = choose_action(model, s, scorer, {}, rng, chosen, scratch);
+    benchmark::DoNotOptimize(c);
+    feasible = c.feasible;
+  }
+  state.counters["feasible"] = feasible;
+  state.SetLabel("top 4 refined");
+}
+BENCHMARK(BM_GreedyStepRefine)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace footfall

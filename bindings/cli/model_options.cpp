@@ -12,7 +12,7 @@ std::vector<OptionSpec> model_option_specs(const std::string& default_com) {
   return {
       {"robot", "NAME", "robot preset: small or medium", ""},
       {"grid", "NAME", "action grid: seed70 or seed70-zero", ""},
-      {"com", "RULE", "COM shift rule: fixed, centroid or incentre", default_com},
+      {"com", "RULE", "COM shift rule: fixed, centroid, incentre or refine", default_com},
   };
 }
 

@@ -18,8 +18,9 @@ std::string format_row(const StrategyResult& r, int seeds) {
     per_seed += ' ';
   }
   char line[512];
-  std::snprintf(line, sizeof line, "%-14s %-58s %5d %8.1f %4d/%d  %s", r.strategy.name.c_str(),
-                r.strategy.description.c_str(), r.max_steps, r.mean_steps, r.capped, seeds,
+  std::snprintf(line, sizeof line, "%-14s %-58s %5d %8.1f %4d/%d %8.1f %8.1f  %s",
+                r.strategy.name.c_str(), r.strategy.description.c_str(), r.max_steps, r.mean_steps,
+                r.capped, seeds, 1000.0 * r.min_margin_m, 1000.0 * r.mean_margin_m,
                 per_seed.c_str());
   std::string s = line;
   if (r.diverged > 0) s += " (weights diverged in " + std::to_string(r.diverged) + " runs)";
@@ -29,19 +30,21 @@ std::string format_row(const StrategyResult& r, int seeds) {
 }  // namespace
 
 void print_report_table(std::ostream& out, const std::vector<StrategyResult>& rows,
-                        const ReportOptions& o) {
-  out << "Report reproduction: flat ground, " << o.trajectories
+                        const ReportOptions& o, const std::string& title) {
+  out << title << ": flat ground, " << o.trajectories
       << " training trajectories, greedy walk capped at " << o.step_cap << " steps, seeds "
       << o.first_seed << ".." << o.first_seed + static_cast<std::uint64_t>(o.seeds) - 1 << "\n";
   out << "Steps walked by the greedy policy after learning (max, mean over seeds; per seed, "
-         "f = fell, s = stuck).\n\n";
+         "f = fell, s = stuck);\nmargins of the walks' states in mm (the smallest over all walks, "
+         "the mean of each walk's mean).\n\n";
   char header[256];
-  std::snprintf(header, sizeof header, "%-14s %-58s %5s %8s %6s  %s", "row", "strategy", "max",
-                "mean", "capped", "per seed");
+  std::snprintf(header, sizeof header, "%-14s %-58s %5s %8s %6s %8s %8s  %s", "row", "strategy",
+                "max", "mean", "capped", "min mm", "mean mm", "per seed");
   out << header << "\n";
   for (const auto& r : rows) out << format_row(r, o.seeds) << "\n";
-  out << "\nThe report (Table 1): 4-6 steps after learning, at best 9 (with a 1 cm COM shift per "
-         "step).\n";
+  if (title == kReportTitle)
+    out << "\nThe report (Table 1): 4-6 steps after learning, at best 9 (with a 1 cm COM shift per "
+           "step).\n";
 }
 
 void write_report_json(const std::string& path, const std::vector<StrategyResult>& rows,
@@ -61,11 +64,13 @@ void write_report_json(const std::string& path, const std::vector<StrategyResult
                           {"max_steps", r.max_steps},
                           {"mean_steps", r.mean_steps},
                           {"capped", r.capped},
+                          {"min_margin_m", r.min_margin_m},
+                          {"mean_margin_m", r.mean_margin_m},
                           {"diverged", r.diverged},
                           {"seeds", r.seeds},
                           {"steps", steps},
                           {"ends", ends},
-                          {"min_margin_m", min_margin}});
+                          {"walk_min_margin_m", min_margin}});
   }
   const nlohmann::json j = {{"format", "footfall.report-experiment"},
                             {"version", 1},

@@ -9,8 +9,10 @@
 
 namespace footfall::cli {
 
+inline constexpr const char* kReportTitle = "Report reproduction";
+
 void print_report_table(std::ostream& out, const std::vector<StrategyResult>& rows,
-                        const ReportOptions& options);
+                        const ReportOptions& options, const std::string& title = kReportTitle);
 /// Writes the rows as JSON (atomically): one object per strategy with at
 /// least name, max_steps and mean_steps.
 void write_report_json(const std::string& path, const std::vector<StrategyResult>& rows,

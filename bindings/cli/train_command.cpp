@@ -19,8 +19,9 @@ Args train_args() {
   std::vector<OptionSpec> specs{
       {"preset", "NAME",
        "footfall (the defaults below), report-literal (the report's setting: literal update, "
-       "fixed rule, raw features, gamma 1, argmax V(s')), or seed-report (run the report's "
-       "experiment side by side with footfall's and print the table)",
+       "fixed rule, raw features, gamma 1, argmax V(s')), seed-report (run the report's "
+       "experiment side by side with footfall's and print the table), or com-rules (the "
+       "learned scorer under each COM rule, same seeds)",
        "footfall"},
       {"trajectories", "N", "training episodes", "100"},
       {"transitions", "N", "stop after N transitions in all (0: no limit)", "0"},
@@ -36,8 +37,8 @@ Args train_args() {
       {"epsilon", "E", "exploration probability while training", "0.1"},
       {"out", "FILE", "write the learned weights here (JSON)", ""},
       {"json", "FILE", "write the results here (JSON)", ""},
-      {"seeds", "N", "seed-report: seeds per strategy", "5"},
-      {"threads", "N", "seed-report: worker threads", "2"},
+      {"seeds", "N", "seed-report, com-rules: seeds per strategy", "5"},
+      {"threads", "N", "seed-report, com-rules: worker threads", "2"},
       {"quiet", "", "no progress output", ""},
   };
   for (auto& s : model_option_specs("incentre")) specs.push_back(s);
@@ -56,7 +57,8 @@ void apply_preset(const std::string& preset, TrainOptions& t, std::string& com) 
     com = "fixed";
     return;
   }
-  throw Error("unknown preset '" + preset + "' (expected footfall, report-literal or seed-report)");
+  throw Error("unknown preset '" + preset +
+              "' (expected footfall, report-literal, seed-report or com-rules)");
 }
 
 TrainOptions train_options(const Args& a, std::string& com) {
@@ -78,24 +80,25 @@ TrainOptions train_options(const Args& a, std::string& com) {
   return t;
 }
 
-int run_seed_report(const Args& a) {
+int run_experiment(const Args& a, const std::string& preset) {
   for (const char* single : {"out", "features", "scaling", "update", "target", "alpha", "gamma",
                              "epsilon", "com", "seed", "transitions", "robot", "grid"})
     if (a.given(single))
-      throw Error(std::string("option '--") + single + "' does not apply to --preset seed-report");
+      throw Error(std::string("option '--") + single + "' does not apply to --preset " + preset);
   ReportOptions o;
   o.seeds = static_cast<int>(a.integer("seeds", 1, 1000));
   o.trajectories = static_cast<int>(a.integer("trajectories", 0, 100'000'000));
   o.step_cap = static_cast<int>(a.integer("step-cap", 1, 100'000'000));
   o.threads = static_cast<int>(a.integer("threads", 1, 256));
-  const auto strategies = report_strategies();
-  Progress bar("seed-report", static_cast<int>(strategies.size()) * o.seeds, a.flag("quiet"));
+  const bool report = preset == "seed-report";
+  const auto strategies = report ? report_strategies() : com_rule_strategies();
+  Progress bar(preset, static_cast<int>(strategies.size()) * o.seeds, a.flag("quiet"));
   const auto t0 = std::chrono::steady_clock::now();
   const auto rows = run_report_experiment(strategies, o, [&](int done, int) { bar.update(done); });
   bar.finish();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  print_report_table(std::cout, rows, o);
+  print_report_table(std::cout, rows, o, report ? kReportTitle : "COM rules");
   std::printf("(%zu runs in %.1f s on %d threads)\n",
               rows.size() * static_cast<std::size_t>(o.seeds), seconds, o.threads);
   if (a.given("json")) write_report_json(a.str("json"), rows, o);
@@ -111,7 +114,8 @@ int train_command(std::span<char* const> argv) {
     std::cout << a.help();
     return 0;
   }
-  if (a.str("preset") == "seed-report") return run_seed_report(a);
+  if (a.str("preset") == "seed-report" || a.str("preset") == "com-rules")
+    return run_experiment(a, a.str("preset"));
   std::string com;
   const TrainOptions t = train_options(a, com);
   const StepModel model = make_flat_model(a, com_rule_from_string(com));

@@ -145,3 +145,17 @@ def test_seed_report_json_has_a_row_per_strategy(tmp_path):
         assert len(row["steps"]) == 2
         assert row["max_steps"] == max(row["steps"])
         assert row["mean_steps"] == pytest.approx(sum(row["steps"]) / 2)
+
+
+def test_refine_rule_and_com_rules_preset(tmp_path):
+    r = run("walk", "--scorer", "zero", "--com", "refine", "--steps", "60")
+    assert r.returncode == 0, r.stderr
+    assert "refine rule: 60 steps" in r.stdout
+    out = tmp_path / "com.json"
+    r = run("train", "--preset", "com-rules", "--trajectories", "3", "--seeds", "1",
+            "--step-cap", "30", "--quiet", "--json", str(out))
+    assert r.returncode == 0, r.stderr
+    rows = json.loads(out.read_text())["strategies"]
+    assert [row["name"] for row in rows] == ["fixed", "centroid", "incentre", "refine"]
+    for row in rows:
+        assert {"min_margin_m", "mean_margin_m", "max_steps"} <= set(row)

@@ -4,6 +4,7 @@
 
 #include <set>
 
+#include "footfall/learning/walker.hpp"
 #include "test_support.hpp"
 
 namespace footfall {
@@ -47,6 +48,35 @@ TEST(Policy, NoFeasibleActionMeansStuck) {
   const Choice choice = choose_action(model, s, scorer, {}, rng, chosen, scratch);
   EXPECT_EQ(choice.action, -1);
   EXPECT_EQ(choice.feasible, 0);
+}
+
+}  // namespace
+}  // namespace footfall
+
+namespace footfall {
+namespace {
+
+TEST(Policy, RefineScreensThenReturnsARefinedTransition) {
+  const StepModel model = testing::flat_model(ComRule::kRefine);
+  const State s = model.start().next;
+  const ZeroScorer scorer;
+  Transition chosen, scratch, check;
+  Rng rng(1);
+  const Choice c = choose_action(model, s, scorer, {}, rng, chosen, scratch);
+  ASSERT_GE(c.action, 0);
+  EXPECT_GT(c.feasible, 4);  // the screening pass saw the whole grid
+  // The returned transition is the full (refined) step, not the screening one.
+  ASSERT_NE(model.step(s, c.action, check, StepPass::kFull), StepOutcome::kInfeasible);
+  EXPECT_EQ(check.next.stance.body.p_WB, chosen.next.stance.body.p_WB);
+  EXPECT_GT(chosen.next.support.margin_m, 0.0);
+}
+
+TEST(Policy, RefineWalksWithoutLearning) {
+  // Like incentre, refine needs no learning on flat ground: W = 0 walks.
+  const StepModel model = testing::flat_model(ComRule::kRefine);
+  const WalkResult w = walk(model, ZeroScorer{}, {.max_steps = 200, .seed = 2});
+  EXPECT_EQ(w.end, WalkEnd::kStepCap);
+  EXPECT_GT(w.min_margin_m, 0.0);
 }
 
 }  // namespace

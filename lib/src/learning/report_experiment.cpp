@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <limits>
 #include <mutex>
 #include <thread>
 
@@ -93,6 +94,16 @@ std::vector<Strategy> report_strategies() {
   };
 }
 
+std::vector<Strategy> com_rule_strategies() {
+  std::vector<Strategy> rows;
+  for (std::string_view name : com_rule_names()) {
+    const ComRule rule = com_rule_from_string(name);
+    rows.push_back({std::string(name), "learned (correct, scaled seed35), " + std::string(name),
+                    StrategyScorer::kLearned, rule, footfall_training(Scaling::kScaled)});
+  }
+  return rows;
+}
+
 std::vector<StrategyResult> run_report_experiment(const std::vector<Strategy>& strategies,
                                                   const ReportOptions& o,
                                                   const std::function<void(int, int)>& on_run) {
@@ -129,8 +140,11 @@ std::vector<StrategyResult> run_report_experiment(const std::vector<Strategy>& s
   pool.clear();  // joins
   for (StrategyResult& r : results) {
     double sum = 0.0;
+    r.min_margin_m = std::numeric_limits<double>::infinity();
     for (const WalkResult& w : r.walks) {
       r.max_steps = std::max(r.max_steps, w.steps);
+      r.min_margin_m = std::min(r.min_margin_m, w.min_margin_m);
+      r.mean_margin_m += w.mean_margin_m / static_cast<double>(r.walks.size());
       sum += w.steps;
       r.capped += w.steps >= o.step_cap ? 1 : 0;
     }

@@ -12,6 +12,7 @@ namespace footfall {
 namespace {
 
 constexpr double kFeasibilityTolerance = 1e-9;
+constexpr double kTieTolerance = 1e-12;
 
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return a.x() * b.y() - a.y() * b.x();
@@ -146,7 +147,9 @@ ComRefinement refine_com(const ComShiftInput& in, const RefineOptions& options) 
   const auto consider = [&](const Eigen::Vector2d& p, bool from_solver) {
     if (!refine_feasible(in, p)) return;
     const double f = refine_objective(in, p, w);
-    if (f > best.objective) {
+    // A warm-start candidate must beat the solver's point by more than
+    // rounding: at a kink optimum (the incentre itself) the two tie.
+    if (f > best.objective + (from_solver ? 0.0 : kTieTolerance)) {
       best.objective = f;
       best.com_xy = p;
       best.fell_back = !from_solver;

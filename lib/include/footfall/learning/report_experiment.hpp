@@ -35,6 +35,10 @@ struct Strategy {
 /// W = 0 and hand-tuned under the fixed and incentre rules.
 std::vector<Strategy> report_strategies();
 
+/// One row per COM rule (fixed, centroid, incentre, refine), each with the
+/// learned scorer (correct update, scaled seed35), for comparing the rules.
+std::vector<Strategy> com_rule_strategies();
+
 struct ReportOptions {
   int seeds{5};
   std::uint64_t first_seed{1};
@@ -49,8 +53,10 @@ struct StrategyResult {
   std::vector<WalkResult> walks;  ///< one greedy walk per seed (no track)
   int max_steps{0};
   double mean_steps{0.0};
-  int capped{0};    ///< walks that reached the step cap
-  int diverged{0};  ///< training runs whose weights left the finite range
+  int capped{0};              ///< walks that reached the step cap
+  double min_margin_m{0.0};   ///< smallest margin over every walk
+  double mean_margin_m{0.0};  ///< mean over walks of each walk\'s mean margin
+  int diverged{0};            ///< training runs whose weights left the finite range
 };
 
 /// Runs every (strategy, seed) pair on `threads` threads; the results do not
