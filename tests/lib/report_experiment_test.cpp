@@ -64,7 +64,8 @@ TEST(ReportExperiment, ResultsDoNotDependOnTheThreadCount) {
 }
 
 TEST(ReportExperiment, ReportRowUsesTheReportsSettings) {
-  const Strategy& a = find(report_strategies(), "a");
+  const auto all = report_strategies();  // a reference into a temporary would dangle
+  const Strategy& a = find(all, "a");
   EXPECT_EQ(a.train.update, UpdateRule::kSeedLiteral);
   EXPECT_EQ(a.train.scaling, Scaling::kRaw);
   EXPECT_EQ(a.train.gamma, 1.0);
