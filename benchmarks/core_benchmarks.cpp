@@ -74,6 +74,20 @@ ValueFunction trained_value(const StepModel& model) {
   return train_td0(model, t).value;
 }
 
+/// Times choose_action from `s` and reports how many actions were feasible.
+void time_greedy_steps(benchmark::State& state, const StepModel& model, const Scorer& scorer,
+                       const State& s) {
+  Rng rng(1);
+  Transition chosen, scratch;
+  int feasible = 0;
+  for (auto _ : state) {
+    const Choice c = choose_action(model, s, scorer, {}, rng, chosen, scratch);
+    benchmark::DoNotOptimize(c);
+    feasible = c.feasible;
+  }
+  state.counters["feasible"] = feasible;
+}
+
 void BM_Seed35FeaturesRaw(benchmark::State& state) {
   const StepModel model = bench_model(ComRule::kIncentre);
   const State s = model.start().next;
@@ -119,15 +133,7 @@ void BM_GreedyStep(benchmark::State& state) {
   const ValueFunction value = trained_value(model);
   const LearnedScorer scorer(value, 0.95, PolicyTarget::kAfterstate);
   const State s = walked_state(model, value, 40);
-  Rng rng(1);
-  Transition chosen, scratch;
-  int feasible = 0;
-  for (auto _ : state) {
-    const Choice c = choose_action(model, s, scorer, {}, rng, chosen, scratch);
-    benchmark::DoNotOptimize(c);
-    feasible = c.feasible;
-  }
-  state.counters["feasible"] = feasible;
+  time_greedy_steps(state, model, scorer, s);
   state.SetLabel(std::string(to_string(rule)));
 }
 /// The worst case: the start stance, where almost every action is feasible.
@@ -137,15 +143,7 @@ void BM_GreedyStepAtStart(benchmark::State& state) {
   const ValueFunction value = trained_value(model);
   const LearnedScorer scorer(value, 0.95, PolicyTarget::kAfterstate);
   const State s = model.start().next;
-  Rng rng(1);
-  Transition chosen, scratch;
-  int feasible = 0;
-  for (auto _ : state) {
-    const Choice c = choose_action(model, s, scorer, {}, rng, chosen, scratch);
-    benchmark::DoNotOptimize(c);
-    feasible = c.feasible;
-  }
-  state.counters["feasible"] = feasible;
+  time_greedy_steps(state, model, scorer, s);
   state.SetLabel(std::string(to_string(rule)));
 }
 BENCHMARK(BM_GreedyStepAtStart)
@@ -222,15 +220,7 @@ void BM_GreedyStepRefine(benchmark::State& state) {
   const ValueFunction value = trained_value(model);
   const LearnedScorer scorer(value, 0.95, PolicyTarget::kAfterstate);
   const State s = walked_state(model, value, 40);
-  Rng rng(1);
-  Transition chosen, scratch;
-  int feasible = 0;
-  for (auto _ : state) {
-    const Choice c = choose_action(model, s, scorer, {}, rng, chosen, scratch);
-    benchmark::DoNotOptimize(c);
-    feasible = c.feasible;
-  }
-  state.counters["feasible"] = feasible;
+  time_greedy_steps(state, model, scorer, s);
   state.SetLabel("top 4 refined");
 }
 BENCHMARK(BM_GreedyStepRefine)->Unit(benchmark::kMicrosecond);

@@ -7,8 +7,17 @@
 namespace footfall {
 
 namespace {
+
 constexpr int kFallbackIterations = 12;  // bisection along the shift: 2^-12 of it
+
+/// (cos yaw, sin yaw) of a body. With zero pitch it is R's first column
+/// exactly (roll does not enter it), which saves the trigonometry.
+Eigen::Vector2d heading_of(const BodyPose& body, const Eigen::Matrix3d& R_WB) {
+  if (body.pitch_rad == 0.0) return {R_WB(0, 0), R_WB(1, 0)};
+  return {std::cos(body.yaw_rad), std::sin(body.yaw_rad)};
 }
+
+}  // namespace
 
 StepModel::StepModel(StepModelConfig config, ReferencePath path)
     : config_(std::move(config)), path_(std::move(path)), reach_(config_.robot) {
@@ -54,11 +63,7 @@ bool StepModel::shift_com(const std::array<Eigen::Vector3d, 4>& feet, Leg next_l
     next.stance.body.p_WB.head<2>() = xy;
     return solve_legs(config_.robot, next.stance, next.R_WB, next.q);
   };
-  // Heading (cos yaw, sin yaw): for a level body it is R's first column.
-  const double yaw = next.stance.body.yaw_rad;
-  const Eigen::Vector2d heading = next.stance.body.pitch_rad == 0.0
-                                      ? Eigen::Vector2d(next.R_WB(0, 0), next.R_WB(1, 0))
-                                      : Eigen::Vector2d(std::cos(yaw), std::sin(yaw));
+  const Eigen::Vector2d heading = heading_of(next.stance.body, next.R_WB);
   Eigen::Vector2d target;
   out.refine_fell_back = false;
   if (config_.com_rule == ComRule::kRefine && pass == StepPass::kFull) {
@@ -111,13 +116,10 @@ StepOutcome StepModel::step(const State& s, int a, Transition& out, StepPass pas
   out.outcome = StepOutcome::kInfeasible;
   const Leg leg = s.stance.next_leg;
   const Eigen::Vector2d d_B = config_.grid.offset_B_unchecked(a);
-  // Heading (cos yaw, sin yaw): for a level body it is R's first column.
-  const bool level = s.stance.body.pitch_rad == 0.0;
-  const double c = level ? s.R_WB(0, 0) : std::cos(s.stance.body.yaw_rad);
-  const double sn = level ? s.R_WB(1, 0) : std::sin(s.stance.body.yaw_rad);
+  const Eigen::Vector2d u = heading_of(s.stance.body, s.R_WB);
   Eigen::Vector3d target = s.stance.foot(leg);
-  target.x() += c * d_B.x() - sn * d_B.y();
-  target.y() += sn * d_B.x() + c * d_B.y();
+  target.x() += u.x() * d_B.x() - u.y() * d_B.y();
+  target.y() += u.y() * d_B.x() + u.x() * d_B.y();
 
   // The swing leg must reach its target from the body pose before the shift.
   const Eigen::Vector2d h = config_.robot.hip_B(leg);
