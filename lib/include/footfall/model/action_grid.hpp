@@ -28,7 +28,9 @@ struct ActionGrid {
   Eigen::Vector2d offset_B(int a) const;
   /// Same as offset_B without the range check, for the step loop.
   Eigen::Vector2d offset_B_unchecked(int a) const {
-    return {(a / columns + first_row) * cell_m, (a % columns - columns / 2) * cell_m};
+    const int row = a / columns + first_row;       // ⌊a / columns⌋ + first_row
+    const int column = a % columns - columns / 2;  // (a mod columns) − ⌊columns / 2⌋
+    return {row * cell_m, column * cell_m};
   }
   /// @throws Error when a dimension is not positive or the cell not finite.
   void validate() const;
