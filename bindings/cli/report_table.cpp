@@ -18,11 +18,10 @@ std::string format_row(const StrategyResult& r, int seeds) {
     per_seed += ' ';
   }
   char line[512];
-  std::snprintf(line, sizeof line, "%-14s %-58s %5d %8.1f %4d/%d %8.1f %8.1f  %s",
+  std::snprintf(line, sizeof line, "%-14s %-58s %5d %8.1f %4d/%d %8.1f %8.1f  ",
                 r.strategy.name.c_str(), r.strategy.description.c_str(), r.max_steps, r.mean_steps,
-                r.capped, seeds, 1000.0 * r.min_margin_m, 1000.0 * r.mean_margin_m,
-                per_seed.c_str());
-  std::string s = line;
+                r.capped, seeds, 1000.0 * r.min_margin_m, 1000.0 * r.mean_margin_m);
+  std::string s = std::string(line) + per_seed;
   if (r.diverged > 0) s += " (weights diverged in " + std::to_string(r.diverged) + " runs)";
   return s;
 }

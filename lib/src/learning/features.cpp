@@ -74,8 +74,7 @@ void compute_features(FeatureSet set, const State& s, FeatureVector& out) {
   out[4] = s.e2_rad;
   double mean_z = 0.0;
   for (Leg leg : kLegs) {
-    const Eigen::Vector3d p_BF = s.R_WB.transpose() * (s.stance.foot(leg) - body.p_WB);
-    out.segment<3>(5 + 3 * index(leg)) = p_BF;
+    out.segment<3>(5 + 3 * index(leg)) = foot_B(s.stance, s.R_WB, leg);
     mean_z += 0.25 * s.stance.foot(leg).z();
   }
   int k = 17;

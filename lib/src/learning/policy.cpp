@@ -46,8 +46,9 @@ Choice choose_among(const StepModel& model, const State& s, const Scorer& scorer
     if (model.step(s, a, *cur, pass) == StepOutcome::kInfeasible) continue;
     ++choice.feasible;
     bool take = false;
-    const double score = scorer.score(s, *cur);
-    if (screen != nullptr) screen->offer(score, a);
+    // An explored choice is uniform: its score would be unused.
+    const double score = explore ? 0.0 : scorer.score(s, *cur);
+    if (screen != nullptr && !explore) screen->offer(score, a);
     if (explore) {
       // Reservoir sampling: the k-th feasible action replaces with probability 1/k.
       take = rng.uniform_int(static_cast<std::uint32_t>(choice.feasible)) == 0;
@@ -80,7 +81,7 @@ Choice choose_action(const StepModel& model, const State& s, const Scorer& score
   if (model.config().com_rule != ComRule::kRefine || options.refine_top_k <= 0)
     return choose_among(model, s, scorer, options, rng, chosen, scratch, explore, StepPass::kFull,
                         n, all, nullptr);
-  // Screen every action cheaply, keeping every feasible one in rank order.
+  // Screen every action cheaply, keeping the best k in rank order.
   TopK top;
   top.capacity = std::min(TopK::kMax, options.refine_top_k);
   const Choice screened = choose_among(model, s, scorer, options, rng, chosen, scratch, explore,

@@ -35,8 +35,7 @@ double HandTunedScorer::do_score(const State& from, const Transition& t) const {
   const State& s = t.next;
   double stance = 0.0;
   for (Leg leg : kLegs) {
-    const Eigen::Vector3d p_BF = s.R_WB.transpose() * (s.stance.foot(leg) - s.stance.body.p_WB);
-    stance += 0.25 * (p_BF.head<2>() - robot_.hip_B(leg)).norm();
+    stance += 0.25 * (foot_B(s.stance, s.R_WB, leg).head<2>() - robot_.hip_B(leg)).norm();
   }
   const double progress = s.path.arclength_m - from.path.arclength_m;
   double score = w_.margin * s.support.margin_m + w_.progress * progress -

@@ -29,9 +29,7 @@ bool solve_legs(const RobotModel& robot, const Stance& stance, const Eigen::Matr
   const double reach2 = robot.leg_length_m() * robot.leg_length_m();
   std::array<Eigen::Vector3d, 4> p_HF;
   for (Leg leg : kLegs) {
-    const Eigen::Vector2d h = robot.hip_B(leg);
-    p_HF[index(leg)] = R_WB.transpose() * (stance.foot(leg) - stance.body.p_WB) -
-                       Eigen::Vector3d(h.x(), h.y(), 0.0);
+    p_HF[index(leg)] = foot_from_hip_B(robot, stance, R_WB, leg);
     if (!(p_HF[index(leg)].squaredNorm() <= reach2)) return false;
   }
   for (Leg leg : kLegs) {

@@ -37,10 +37,7 @@ StepModel::StepModel(StepModelConfig config, ReferencePath path)
 
 bool StepModel::legs_reach(const Stance& stance, const Eigen::Matrix3d& R_WB) const {
   for (Leg leg : kLegs) {
-    const Eigen::Vector2d h = config_.robot.hip_B(leg);
-    const Eigen::Vector3d p_HF = R_WB.transpose() * (stance.foot(leg) - stance.body.p_WB) -
-                                 Eigen::Vector3d(h.x(), h.y(), 0.0);
-    if (!reach_.reachable(p_HF)) return false;
+    if (!reach_.reachable(foot_from_hip_B(config_.robot, stance, R_WB, leg))) return false;
   }
   return true;
 }

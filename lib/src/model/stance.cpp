@@ -18,10 +18,6 @@ Eigen::Vector3d Stance::hip_W(const RobotModel& robot, Leg leg) const {
   return body.p_WB + body.R_WB() * Eigen::Vector3d(h.x(), h.y(), 0.0);
 }
 
-Eigen::Vector3d Stance::foot_B(Leg leg) const {
-  return body.R_WB().transpose() * (foot(leg) - body.p_WB);
-}
-
 namespace {
 
 /// Slope (dz/dx, dz/dy) of the least-squares plane through the feet; zero when

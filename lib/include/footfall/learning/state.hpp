@@ -26,6 +26,18 @@ struct State {
   double e2_rad{0.0};         ///< |yaw error| (report e2)
 };
 
+/// Foot of `leg` from the body origin, in body axes B [m].
+inline Eigen::Vector3d foot_B(const Stance& stance, const Eigen::Matrix3d& R_WB, Leg leg) {
+  return R_WB.transpose() * (stance.foot(leg) - stance.body.p_WB);
+}
+
+/// Foot of `leg` from its hip, in body axes B [m]: what leg IK takes.
+inline Eigen::Vector3d foot_from_hip_B(const RobotModel& robot, const Stance& stance,
+                                       const Eigen::Matrix3d& R_WB, Leg leg) {
+  const Eigen::Vector2d h = robot.hip_B(leg);
+  return foot_B(stance, R_WB, leg) - Eigen::Vector3d(h.x(), h.y(), 0.0);
+}
+
 /// Builds the state of `stance` against `path`; nothing when a leg is out of reach.
 std::optional<State> make_state(const RobotModel& robot, const ReferencePath& path,
                                 const Stance& stance);

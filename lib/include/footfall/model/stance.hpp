@@ -31,8 +31,6 @@ struct Stance {
   const Eigen::Vector3d& foot(Leg leg) const { return p_WF[index(leg)]; }
   /// Hip of `leg` in W [m].
   Eigen::Vector3d hip_W(const RobotModel& robot, Leg leg) const;
-  /// Foot of `leg` from the body origin, in body axes B [m].
-  Eigen::Vector3d foot_B(Leg leg) const;
 };
 
 /// Orientation and height of a body that follows its feet: yaw = heading from
