@@ -21,6 +21,7 @@ add_library(footfall_core SHARED
   src/learning/walker.cpp
   src/learning/weights_io.cpp
   src/model/action_grid.cpp
+  src/model/foothold_map.cpp
   src/model/leg.cpp
   src/model/leg_kinematics.cpp
   src/model/reference_path.cpp

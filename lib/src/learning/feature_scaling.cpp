@@ -36,7 +36,20 @@ double feature_unit(FeatureKind kind, const RobotModel& robot) {
     case FeatureKind::kHeight:
       return length;
     case FeatureKind::kOneHot:
+    case FeatureKind::kBias:
       return 1.0;
+    case FeatureKind::kMargin:
+      return 0.1 * length;  // 3 cm for the small robot
+    case FeatureKind::kReachSlack:
+      return 0.3;
+    case FeatureKind::kSlope:
+      return 0.3;  // ≈ 17°
+    case FeatureKind::kRoughness:
+      return 0.01 * length / 0.3;
+    case FeatureKind::kEdgeDistance:
+      return kEdgeFeatureCap_m;
+    case FeatureKind::kStepHeight:
+      return 0.2 * length;
   }
   return 1.0;
 }
@@ -53,7 +66,8 @@ FeatureScaling make_scaling(Scaling mode, FeatureSet set, const RobotModel& robo
   compute_features(set, *state, phi);
   for (int i = 0; i < n; ++i) {
     const FeatureKind kind = feature_kind(set, i);
-    s.centre[i] = kind == FeatureKind::kOneHot ? 0.0 : phi[i];
+    const bool uncentred = kind == FeatureKind::kOneHot || kind == FeatureKind::kBias;
+    s.centre[i] = uncentred ? 0.0 : phi[i];
     s.scale[i] = feature_unit(kind, robot);
   }
   return s;

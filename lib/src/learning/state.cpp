@@ -1,5 +1,6 @@
 #include "footfall/learning/state.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "footfall/stability/support_triangle.hpp"
@@ -40,6 +41,13 @@ bool solve_legs(const RobotModel& robot, const Stance& stance, const Eigen::Matr
   return true;
 }
 
+double reach_slack(const RobotModel& robot, const State& s) {
+  double longest2 = 0.0;
+  for (Leg leg : kLegs)
+    longest2 = std::max(longest2, foot_from_hip_B(robot, s.stance, s.R_WB, leg).squaredNorm());
+  return 1.0 - std::sqrt(longest2) / robot.leg_length_m();
+}
+
 void complete_state(const ReferencePath& path, State& out) {
   const Eigen::Vector2d com = out.stance.body.p_WB.head<2>();
   out.support = swing_support(out.stance.p_WF, out.stance.next_leg, com);
@@ -56,6 +64,7 @@ bool make_state_into(const RobotModel& robot, const ReferencePath& path, const S
   out.R_WB = rotation_rpy(body.roll_rad, body.pitch_rad, body.yaw_rad);
   if (!solve_legs(robot, out.stance, out.R_WB, out.q)) return false;
   complete_state(path, out);
+  out.reach_slack = reach_slack(robot, out);
   return true;
 }
 

@@ -1,6 +1,7 @@
 #include "footfall/learning/step_model.hpp"
 
 #include <cmath>
+#include <string>
 
 #include "footfall/error.hpp"
 
@@ -89,12 +90,36 @@ bool StepModel::shift_com(const std::array<Eigen::Vector3d, 4>& feet, Leg next_l
     if (!solve_at(from_xy + lo * (target - from_xy))) return false;
   }
   complete_state(path_, next);
+  next.reach_slack = reach_slack(config_.robot, next);
+  return true;
+}
+
+bool StepModel::ground_at(Eigen::Vector3d& foot, FootGround& ground) const {
+  const FootholdCell* c = config_.terrain->at(foot.x(), foot.y());
+  if (c == nullptr || !c->valid()) return false;
+  foot.z() = c->height_m;
+  ground.slope_rad = c->slope_rad;
+  ground.roughness_m = c->roughness_m;
+  ground.edge_distance_m = c->edge_distance_m;
   return true;
 }
 
 Transition StepModel::start(const Eigen::Vector2d& p_W_xy, double yaw_rad) const {
-  const Stance nominal = nominal_stance(config_.robot, p_W_xy, yaw_rad, 0.0, config_.first_leg);
+  Stance nominal = nominal_stance(config_.robot, p_W_xy, yaw_rad, 0.0, config_.first_leg);
   Transition t;
+  if (config_.terrain) {
+    for (Leg leg : kLegs) {
+      Eigen::Vector3d& f = nominal.p_WF[index(leg)];
+      if (!ground_at(f, t.next.ground[index(leg)])) {
+        const FootholdCell* c = config_.terrain->at(f.x(), f.y());
+        throw Error("start pose: foot " + std::string(to_string(leg)) + " at (" +
+                    std::to_string(f.x()) + ", " + std::to_string(f.y()) + ") " +
+                    (c == nullptr
+                         ? std::string("is off the terrain")
+                         : "has no valid foothold (" + std::string(to_string(c->reason)) + ")"));
+      }
+    }
+  }
   if (!shift_com(nominal.p_WF, config_.first_leg, p_W_xy, t, StepPass::kFull))
     throw Error("start pose: the robot cannot stand with its feet under its hips");
   t.outcome = is_fall(t.next, config_.reward) ? StepOutcome::kFall : StepOutcome::kStable;
@@ -117,6 +142,14 @@ StepOutcome StepModel::step(const State& s, int a, Transition& out, StepPass pas
   Eigen::Vector3d target = s.stance.foot(leg);
   target.x() += u.x() * d_B.x() - u.y() * d_B.y();
   target.y() += u.y() * d_B.x() + u.x() * d_B.y();
+  out.next.ground = s.ground;
+  out.next.step_dz_m = 0.0;
+  if (config_.terrain) {
+    const double z_before = target.z();
+    if (!ground_at(target, out.next.ground[index(leg)])) return out.outcome;
+    out.next.step_dz_m = target.z() - z_before;
+    if (std::abs(out.next.step_dz_m) > config_.robot.max_step_height_m) return out.outcome;
+  }
 
   // The swing leg must reach its target from the body pose before the shift.
   const Eigen::Vector2d h = config_.robot.hip_B(leg);

@@ -14,6 +14,16 @@
 
 namespace footfall {
 
+/// The terrain under one foot, as the foothold map gave it when the foot was
+/// placed. On flat ground without a map: level, smooth, no edge near.
+struct FootGround {
+  float slope_rad{0.0F};
+  float roughness_m{0.0F};
+  float edge_distance_m{kFarFromEdge_m};
+
+  static constexpr float kFarFromEdge_m = 0.25F;  ///< FootholdOptions' default distance cap
+};
+
 /// A stance after the COM shift, with its derived quantities.
 struct State {
   Stance stance{};                                    ///< stance.next_leg lifts next
@@ -21,9 +31,12 @@ struct State {
   std::array<JointAngles, 4> q{};                     ///< joint angles of each leg at this pose
   Support support{};                                  ///< triangle of next_leg, seen from the COM
   PathProjection path{};                              ///< the COM against the reference path
-  double yaw_error_rad{0.0};  ///< body yaw − path tangent, wrapped to (−π, π]
-  double e1_m{0.0};           ///< |distance of the COM from the path| (report e1)
-  double e2_rad{0.0};         ///< |yaw error| (report e2)
+  double yaw_error_rad{0.0};           ///< body yaw − path tangent, wrapped to (−π, π]
+  double e1_m{0.0};                    ///< |distance of the COM from the path| (report e1)
+  double e2_rad{0.0};                  ///< |yaw error| (report e2)
+  double reach_slack{0.0};             ///< min over legs of 1 − |hip→foot| / leg length
+  std::array<FootGround, 4> ground{};  ///< terrain under each foot, by index(Leg)
+  double step_dz_m{0.0};               ///< height change of the foot placed last
 };
 
 /// Foot of `leg` from the body origin, in body axes B [m].
@@ -45,6 +58,10 @@ std::optional<State> make_state(const RobotModel& robot, const ReferencePath& pa
 /// Same, writing into `out` (no allocation); false when a leg is out of reach.
 bool make_state_into(const RobotModel& robot, const ReferencePath& path, const Stance& stance,
                      State& out);
+
+/// Min over the legs of `s` of 1 − |hip→foot| / leg length: how far the most
+/// stretched leg is from full extension (1 = foot at the hip, 0 = straight).
+double reach_slack(const RobotModel& robot, const State& s);
 
 /// Joint angles of every leg of `stance` with body orientation `R_WB`; false
 /// when a leg is out of reach (then `q` is partly written).

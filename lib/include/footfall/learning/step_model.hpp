@@ -4,10 +4,12 @@
 /// the COM by the rule, move on to the next leg.
 
 #include <Eigen/Core>
+#include <memory>
 
 #include "footfall/learning/reward.hpp"
 #include "footfall/learning/state.hpp"
 #include "footfall/model/action_grid.hpp"
+#include "footfall/model/foothold_map.hpp"
 #include "footfall/model/reference_path.hpp"
 #include "footfall/model/robot_model.hpp"
 #include "footfall/stability/com_refine.hpp"
@@ -28,6 +30,12 @@ struct StepModelConfig {
   /// the first support triangle. Starting at LF puts a forward-shifted COM
   /// outside it: a fall before the first step.
   Leg first_leg{Leg::kLH};
+  /// The ground. Null: a plane at z = 0 where every foothold is valid (the
+  /// report's setting). Otherwise each foot's height comes from the map, and
+  /// invalid cells, cells off the map and steps higher than the robot's
+  /// max_step_height_m are masked. Shared and immutable: many models and
+  /// threads may read one map.
+  std::shared_ptr<const FootholdMap> terrain{};
 };
 
 /// How one action ended.
@@ -53,7 +61,7 @@ enum class StepPass : std::uint8_t {
   kScreen,  ///< a cheap stand-in for ranking: `refine` uses the incentre target
 };
 
-/// The step transition on flat ground. Const and reentrant.
+/// The step transition, on flat ground or on a foothold map. Const and reentrant.
 class StepModel {
  public:
   /// @throws Error when the robot, grid or options are invalid.
@@ -61,7 +69,8 @@ class StepModel {
 
   /// Feet under the hips of a body at (x, y, yaw) on the ground, then the COM
   /// rule applied once (never the stance centre: the first triangle's
-  /// diagonal passes through it). @throws Error if the robot cannot stand there.
+  /// diagonal passes through it). @throws Error if the robot cannot stand
+  /// there: a foot off the map or on an invalid foothold, or out of reach.
   Transition start(const Eigen::Vector2d& p_W_xy, double yaw_rad) const;
   /// The start at the path's first point, facing along it.
   Transition start() const;
@@ -75,6 +84,10 @@ class StepModel {
   int action_count() const { return config_.grid.size(); }
 
  private:
+  /// Looks up the ground under `foot` (its z is set from the map); false when
+  /// the cell is off the map or invalid.
+  bool ground_at(Eigen::Vector3d& foot, FootGround& ground) const;
+
   /// Moves the COM of `out.next` from `from_xy` toward the rule's target,
   /// falling back along the shift when the target is out of reach.
   bool shift_com(const std::array<Eigen::Vector3d, 4>& feet, Leg next_leg,

@@ -1,0 +1,142 @@
+#pragma once
+/// @file
+/// The dense 2.5-D grid of foothold candidates that the step loop reads: per
+/// cell the top walkable surface height, its normal, slope and roughness, the
+/// distance to the nearest edge, and whether a foot may stand there (with the
+/// reason when not). Built once from a height grid; queries are O(1).
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <string_view>
+#include <vector>
+
+namespace footfall {
+
+/// A regular x–y grid in the world frame: cell (i, j) covers
+/// [origin.x + i·cell, origin.x + (i+1)·cell) × [origin.y + j·cell, …) [m].
+struct GridGeometry {
+  Eigen::Vector2d origin_W{Eigen::Vector2d::Zero()};  ///< the min corner
+  double cell_m{0.02};
+  int nx{0};
+  int ny{0};
+
+  std::size_t cell_count() const { return static_cast<std::size_t>(nx) * ny; }
+  Eigen::Vector2d max_W() const { return origin_W + cell_m * Eigen::Vector2d(nx, ny); }
+  Eigen::Vector2d centre_W(int i, int j) const {
+    return origin_W + cell_m * Eigen::Vector2d(i + 0.5, j + 0.5);
+  }
+  /// @throws Error naming `what` when the cell size is not positive and
+  /// finite, the origin is not finite or the grid is empty.
+  void validate(std::string_view what) const;
+};
+
+/// Heights on a grid, row-major with x fastest (index i + j·nx); NaN where
+/// there is no support (a gap, a hole, nothing measured) [m].
+struct HeightGrid {
+  GridGeometry geometry{};
+  std::vector<float> height_m;
+
+  float at(int i, int j) const { return height_m[static_cast<std::size_t>(j) * geometry.nx + i]; }
+  float& at(int i, int j) { return height_m[static_cast<std::size_t>(j) * geometry.nx + i]; }
+  /// @throws Error naming `what` when the geometry is invalid, the height count
+  /// does not match it, or a height is infinite.
+  void validate(std::string_view what) const;
+};
+
+/// Why a cell is not a foothold.
+enum class FootholdReason : std::uint8_t {
+  kValid,      ///< "valid"
+  kNoSupport,  ///< "no_support": nothing to stand on
+  kTooSteep,   ///< "too_steep": slope above the limit
+  kTooRough,   ///< "too_rough": plane-fit residual above the limit
+  kNearEdge,   ///< "near_edge": closer to an edge or step than the limit
+};
+std::string_view to_string(FootholdReason reason);
+std::span<const std::string_view> foothold_reason_names();
+
+/// One cell: 32 bytes.
+struct FootholdCell {
+  float height_m{std::numeric_limits<float>::quiet_NaN()};  ///< top walkable surface
+  float normal_x{0.0F};  ///< unit surface normal (plane fit inside the foot radius)
+  float normal_y{0.0F};
+  float normal_z{1.0F};
+  float slope_rad{0.0F};        ///< angle of the normal from +z
+  float roughness_m{0.0F};      ///< RMS residual of the plane fit
+  float edge_distance_m{0.0F};  ///< to the nearest edge, step or unsupported cell (capped)
+  FootholdReason reason{FootholdReason::kNoSupport};
+
+  bool valid() const { return reason == FootholdReason::kValid; }
+  Eigen::Vector3d normal() const { return {normal_x, normal_y, normal_z}; }
+};
+static_assert(sizeof(FootholdCell) <= 32, "a foothold cell must stay within 32 bytes");
+
+/// How heights become footholds. Defaults suit the `small` robot.
+struct FootholdOptions {
+  double foot_radius_m{0.02};        ///< plane-fit window radius
+  double max_slope_rad{0.6};         ///< ≈ 34°
+  double max_roughness_m{0.01};      ///< RMS residual
+  double edge_height_m{0.03};        ///< a height jump above this between neighbours is an edge
+  double min_edge_distance_m{0.02};  ///< footholds closer to an edge are invalid
+  double edge_distance_cap_m{0.25};  ///< distances are stored up to this
+  std::size_t max_bytes{std::size_t{1} << 30};  ///< refuse bigger maps before allocating
+
+  /// @throws Error naming the field that is not positive and finite.
+  void validate() const;
+};
+
+/// Refuses, before anything is allocated, a map over `geometry` that would
+/// need more than options.max_bytes (cells plus build scratch).
+/// @throws Error naming `what`, the grid size, the need and the limit.
+void check_foothold_budget(const GridGeometry& geometry, const FootholdOptions& options,
+                           std::string_view what);
+
+/// The foothold grid. Immutable once built, so many threads may share it.
+class FootholdMap {
+ public:
+  FootholdMap() = default;
+
+  /// Builds the map from `heights`. @throws Error (naming `what`) when the
+  /// grid or options are invalid or the map would exceed options.max_bytes.
+  static FootholdMap from_heights(const HeightGrid& heights, const FootholdOptions& options = {},
+                                  std::string_view what = "height grid");
+
+  const GridGeometry& geometry() const { return geometry_; }
+  const FootholdOptions& options() const { return options_; }
+  bool empty() const { return cells_.empty(); }
+
+  /// The cell under (x, y), or nullptr outside the grid.
+  const FootholdCell* at(double x, double y) const {
+    const double u = (x - geometry_.origin_W.x()) * inv_cell_;
+    const double v = (y - geometry_.origin_W.y()) * inv_cell_;
+    if (!(u >= 0.0 && v >= 0.0 && u < nx_d_ && v < ny_d_)) return nullptr;  // NaN-safe
+    return &cells_[static_cast<std::size_t>(static_cast<int>(v)) * geometry_.nx +
+                   static_cast<std::size_t>(static_cast<int>(u))];
+  }
+  const FootholdCell& cell(int i, int j) const {
+    return cells_[static_cast<std::size_t>(j) * geometry_.nx + i];
+  }
+  std::span<const FootholdCell> cells() const { return cells_; }
+
+  /// Fraction of cells that are valid footholds.
+  double valid_fraction() const;
+  /// Lowest and highest supported height [m] (NaN, NaN when nothing is supported).
+  Eigen::Vector2d height_range() const;
+  /// Bytes held by the cells.
+  std::size_t bytes() const { return cells_.size() * sizeof(FootholdCell); }
+
+ private:
+  GridGeometry geometry_{};
+  FootholdOptions options_{};
+  double inv_cell_{0.0}, nx_d_{0.0}, ny_d_{0.0};
+  std::vector<FootholdCell> cells_;
+};
+
+/// A flat plane at height `z` over the rectangle [min, max] (every cell valid
+/// except within the edge distance of the border, which counts as an edge).
+FootholdMap flat_foothold_map(const Eigen::Vector2d& min_W, const Eigen::Vector2d& max_W,
+                              double cell_m, double z = 0.0, const FootholdOptions& options = {});
+
+}  // namespace footfall

@@ -1,0 +1,68 @@
+#pragma once
+/// @file
+/// Seeded terrain generators, selected by name. A difficulty in [0, 1] scales
+/// each kind from easy to hard, as legged_gym's terrain curriculum does (Rudin
+/// et al., "Learning to Walk in Minutes Using Massively Parallel Deep RL",
+/// CoRL 2021): slope, step height, noise amplitude, gap width and stone size
+/// all move linearly with it. Sizes suit the `small` robot; `scale` multiplies
+/// every length for a bigger one.
+///
+/// Every terrain runs along +x: a flat start pad, then the feature, then a
+/// flat end pad. The robot starts on the pad facing +x.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <span>
+#include <string_view>
+
+#include "footfall/model/foothold_map.hpp"
+
+namespace footfall::terrain {
+
+enum class TerrainKind : std::uint8_t {
+  kFlat,            ///< "flat"
+  kSlope,           ///< "slope": a ramp up, a plateau, a ramp down
+  kRough,           ///< "rough": smooth value noise
+  kStairsUp,        ///< "stairs_up"
+  kStairsDown,      ///< "stairs_down"
+  kSteppingStones,  ///< "stepping_stones": square stones over a void
+  kGaps,            ///< "gaps": crosswise gaps with no support
+  kBlocks,          ///< "blocks": random rectangular blocks on flat ground
+  kPyramid,         ///< "pyramid": concentric steps up to a top, then down
+};
+std::string_view to_string(TerrainKind kind);
+/// @throws Error naming the unknown kind and the known ones.
+TerrainKind terrain_kind_from_string(std::string_view name);
+std::span<const std::string_view> terrain_kind_names();
+
+/// What to generate.
+struct GeneratorOptions {
+  TerrainKind kind{TerrainKind::kFlat};
+  double difficulty{0.3};  ///< 0 = easiest, 1 = hardest
+  std::uint64_t seed{1};
+  double length_m{6.0};     ///< along x
+  double width_m{2.0};      ///< along y, centred on y = 0
+  double cell_m{0.02};      ///< grid cell and octree resolution
+  double start_pad_m{0.8};  ///< flat ground before the feature starts
+  double scale{1.0};        ///< multiplies every feature length and height
+
+  /// @throws Error naming the field that is out of range.
+  void validate() const;
+};
+
+/// The kind's parameters at a difficulty, in metres and radians (for docs and tests).
+struct KindParameters {
+  double slope_rad{0.0};      ///< slope: ramp angle
+  double step_height_m{0.0};  ///< stairs, pyramid, blocks: rise
+  double tread_m{0.0};        ///< stairs, pyramid: tread depth
+  double noise_m{0.0};        ///< rough: peak-to-peak noise amplitude
+  double gap_m{0.0};          ///< gaps, stepping stones: gap width
+  double stone_m{0.0};        ///< stepping stones: stone side
+};
+KindParameters kind_parameters(TerrainKind kind, double difficulty, double scale = 1.0);
+
+/// The terrain's heights (NaN where there is no support); origin (0, −width/2).
+/// @throws Error for invalid options.
+HeightGrid generate_heights(const GeneratorOptions& options);
+
+}  // namespace footfall::terrain

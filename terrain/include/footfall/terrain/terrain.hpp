@@ -1,0 +1,82 @@
+#pragma once
+/// @file
+/// Terrain stored in an OctoMap occupancy octree, and its sampling into the
+/// FootholdMap the step loop reads. OctoMap stays inside terrain.cpp.
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <limits>
+#include <memory>
+#include <string>
+
+#include "footfall/model/foothold_map.hpp"
+#include "footfall/terrain/octree_file.hpp"
+
+namespace footfall::terrain {
+
+/// How a height grid becomes voxels.
+struct BuildOptions {
+  /// Voxels filled below each surface cell, the surface voxel included.
+  int fill_voxels{3};
+  /// Refuse grids whose octree would need more than this [bytes] (≈ 100 B a voxel).
+  std::size_t max_bytes{std::size_t{2} << 30};
+};
+
+/// How the octree is sampled into a foothold grid.
+struct SampleOptions {
+  double cell_m{0.0};  ///< grid cell; 0 = the octree's resolution
+  /// Free height a surface needs above it to count as walkable: the highest
+  /// surface with this much room above is the foothold (a floor under a
+  /// table is; the table's underside is not) [m].
+  double ceiling_clearance_m{0.35};
+  /// Surfaces above this height are not walkable (a building's roof above
+  /// its ceiling, the top of a wall); +∞ = no limit [m].
+  double max_surface_z_m{std::numeric_limits<double>::infinity()};
+  /// Optional x–y window (min, max) to sample; empty (min > max) = the whole tree.
+  Eigen::Vector2d min_W{1.0, 1.0};
+  Eigen::Vector2d max_W{0.0, 0.0};
+  FootholdOptions foothold{};
+
+  /// @throws Error naming the field that is invalid.
+  void validate() const;
+};
+
+/// An occupancy octree. Movable, not copyable.
+class Terrain {
+ public:
+  Terrain();
+  ~Terrain();
+  Terrain(Terrain&&) noexcept;
+  Terrain& operator=(Terrain&&) noexcept;
+  Terrain(const Terrain&) = delete;
+  Terrain& operator=(const Terrain&) = delete;
+
+  /// Reads a .bt or .ot file. @throws Error naming the file when it is
+  /// missing, empty, damaged or not an occupancy octree (never half-loaded).
+  static Terrain load(const std::string& path);
+  /// Voxelises a height grid: one column per cell at the grid's cell size,
+  /// nothing where a height is NaN. @throws Error for an invalid grid or one
+  /// over options.max_bytes.
+  static Terrain from_heights(const HeightGrid& heights, const BuildOptions& options = {});
+
+  /// Writes .bt (occupancy) or .ot (full) by the extension, through a
+  /// temporary file and a rename. @throws Error naming the path.
+  void save(const std::string& path) const;
+
+  /// Resolution, leaf counts and bounds.
+  OctreeInfo info() const;
+  double resolution_m() const;
+
+  /// The top walkable surface of each column (NaN where there is none), on
+  /// a grid aligned with the octree's voxels. @throws Error for bad options
+  /// or a grid over the memory limit.
+  HeightGrid heights(const SampleOptions& options = {}) const;
+  /// heights() turned into footholds.
+  FootholdMap sample(const SampleOptions& options = {}) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace footfall::terrain

@@ -1,0 +1,274 @@
+#include "footfall/terrain/heightmap.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string_view>
+
+#include "footfall/error.hpp"
+#include "footfall/io/atomic_file.hpp"
+
+namespace footfall::terrain {
+
+namespace {
+
+bool ends_with(const std::string& s, std::string_view suffix) {
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+[[noreturn]] void bad(const std::string& path, const std::string& what) {
+  throw Error("heightmap '" + path + "': " + what);
+}
+
+void check_import(const std::string& path, const HeightmapImport& im, bool uses_scale) {
+  if (!(im.cell_m > 0.0) || !std::isfinite(im.cell_m))
+    bad(path, "cell size must be positive and finite, got " + std::to_string(im.cell_m) + " m");
+  if (uses_scale && (!(im.z_scale_m > 0.0) || !std::isfinite(im.z_scale_m)))
+    bad(path, "z scale must be positive and finite, got " + std::to_string(im.z_scale_m) + " m");
+  if (!im.origin_W.allFinite() || !std::isfinite(im.z_offset_m))
+    bad(path, "origin and z offset must be finite");
+}
+
+/// Image rows run from +y down; the grid's j runs from −y up.
+HeightGrid empty_grid(const HeightmapImport& im, int width, int height) {
+  HeightGrid g;
+  g.geometry.origin_W = im.origin_W;
+  g.geometry.cell_m = im.cell_m;
+  g.geometry.nx = width;
+  g.geometry.ny = height;
+  g.height_m.assign(g.geometry.cell_count(), std::numeric_limits<float>::quiet_NaN());
+  return g;
+}
+
+/// Next whitespace-separated PGM header token, skipping # comments.
+std::string_view header_token(std::string_view data, std::size_t& pos) {
+  while (pos < data.size()) {
+    const char c = data[pos];
+    if (c == '#') {
+      while (pos < data.size() && data[pos] != '\n') ++pos;
+    } else if (c == ' ' || c == '\t' || c == '\n' || c == '\r') {
+      ++pos;
+    } else {
+      break;
+    }
+  }
+  const std::size_t start = pos;
+  while (pos < data.size() && !std::isspace(static_cast<unsigned char>(data[pos]))) ++pos;
+  return data.substr(start, pos - start);
+}
+
+long long parse_int(const std::string& path, std::string_view token, const char* field) {
+  long long v = 0;
+  const auto r = std::from_chars(token.data(), token.data() + token.size(), v);
+  if (token.empty() || r.ec != std::errc() || r.ptr != token.data() + token.size())
+    bad(path,
+        std::string("PGM header: ") + field + " '" + std::string(token) + "' is not an integer");
+  return v;
+}
+
+void check_dimensions(const std::string& path, long long w, long long h,
+                      const HeightmapImport& im) {
+  if (w <= 0 || h <= 0)
+    bad(path, "dimensions " + std::to_string(w) + " x " + std::to_string(h) + " are not positive");
+  if (static_cast<double>(w) * static_cast<double>(h) > static_cast<double>(im.max_cells))
+    bad(path, "dimensions " + std::to_string(w) + " x " + std::to_string(h) +
+                  " exceed the limit of " + std::to_string(im.max_cells) + " cells");
+}
+
+}  // namespace
+
+HeightGrid read_pgm_heightmap(const std::string& path, const HeightmapImport& im) {
+  check_import(path, im, true);
+  const std::string data = io::read_file(path, "heightmap");
+  if (data.size() < 2 || data.compare(0, 2, "P5") != 0)
+    bad(path, "not a binary PGM image (the file must start with P5)");
+  std::size_t pos = 2;
+  const long long w = parse_int(path, header_token(data, pos), "width");
+  const long long h = parse_int(path, header_token(data, pos), "height");
+  const long long maxval = parse_int(path, header_token(data, pos), "maxval");
+  check_dimensions(path, w, h, im);
+  if (maxval <= 0 || maxval > 65535)
+    bad(path, "PGM maxval " + std::to_string(maxval) + " is outside 1..65535");
+  if (pos >= data.size()) bad(path, "no pixel data after the header");
+  ++pos;  // the single whitespace byte that ends the header
+  const int bytes = maxval < 256 ? 1 : 2;
+  const std::size_t need = static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * bytes;
+  if (data.size() - pos < need)
+    bad(path, std::to_string(w) + " x " + std::to_string(h) + " pixels need " +
+                  std::to_string(need) + " bytes of data, the file has " +
+                  std::to_string(data.size() - pos));
+  HeightGrid g = empty_grid(im, static_cast<int>(w), static_cast<int>(h));
+  const auto* p = reinterpret_cast<const unsigned char*>(data.data() + pos);
+  for (int row = 0; row < h; ++row) {
+    for (int col = 0; col < w; ++col) {
+      const std::size_t k = (static_cast<std::size_t>(row) * w + col) * bytes;
+      const unsigned grey = bytes == 1 ? p[k] : (unsigned{p[k]} << 8U) | p[k + 1];
+      if (grey > static_cast<unsigned>(maxval))
+        bad(path, "pixel (" + std::to_string(col) + ", " + std::to_string(row) +
+                      ") = " + std::to_string(grey) + " exceeds maxval " + std::to_string(maxval));
+      g.at(col, static_cast<int>(h) - 1 - row) = static_cast<float>(
+          static_cast<double>(grey) / static_cast<double>(maxval) * im.z_scale_m + im.z_offset_m);
+    }
+  }
+  return g;
+}
+
+HeightGrid read_csv_heightmap(const std::string& path, const HeightmapImport& im) {
+  check_import(path, im, false);
+  const std::string data = io::read_file(path, "heightmap");
+  std::vector<std::vector<float>> rows;
+  std::size_t start = 0;
+  int line_no = 0;
+  while (start < data.size()) {
+    std::size_t end = data.find('\n', start);
+    if (end == std::string::npos) end = data.size();
+    std::string_view line(data.data() + start, end - start);
+    start = end + 1;
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (line.empty() || line.front() == '#') continue;
+    std::vector<float> row;
+    std::size_t a = 0;
+    while (true) {
+      std::size_t b = line.find(',', a);
+      if (b == std::string_view::npos) b = line.size();
+      std::string_view field = line.substr(a, b - a);
+      while (!field.empty() && field.front() == ' ') field.remove_prefix(1);
+      while (!field.empty() && field.back() == ' ') field.remove_suffix(1);
+      if (field.empty()) {
+        row.push_back(std::numeric_limits<float>::quiet_NaN());  // no support
+      } else {
+        double v = 0.0;
+        const auto r = std::from_chars(field.data(), field.data() + field.size(), v);
+        if (r.ec != std::errc() || r.ptr != field.data() + field.size() || !std::isfinite(v))
+          bad(path, "line " + std::to_string(line_no) + ", column " +
+                        std::to_string(row.size() + 1) + ": '" + std::string(field) +
+                        "' is not a finite height in metres");
+        row.push_back(static_cast<float>(v + im.z_offset_m));
+      }
+      if (b == line.size()) break;
+      a = b + 1;
+    }
+    if (!rows.empty() && row.size() != rows.front().size())
+      bad(path, "line " + std::to_string(line_no) + " has " + std::to_string(row.size()) +
+                    " columns, the first row has " + std::to_string(rows.front().size()));
+    rows.push_back(std::move(row));
+    check_dimensions(path, static_cast<long long>(rows.front().size()),
+                     static_cast<long long>(rows.size()), im);
+  }
+  if (rows.empty()) bad(path, "no rows of heights");
+  const int w = static_cast<int>(rows.front().size()), h = static_cast<int>(rows.size());
+  HeightGrid g = empty_grid(im, w, h);
+  for (int row = 0; row < h; ++row)
+    for (int col = 0; col < w; ++col) g.at(col, h - 1 - row) = rows[row][col];
+  return g;
+}
+
+HeightGrid read_heightmap(const std::string& path, const HeightmapImport& im) {
+  if (ends_with(path, ".pgm")) return read_pgm_heightmap(path, im);
+  if (ends_with(path, ".csv")) return read_csv_heightmap(path, im);
+  bad(path, "unknown extension (expected .pgm or .csv)");
+}
+
+Eigen::Vector2d write_pgm_heightmap(const std::string& path, const HeightGrid& g) {
+  g.validate("height grid for '" + path + "'");
+  float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+  for (float h : g.height_m) {
+    if (std::isnan(h)) continue;
+    lo = std::min(lo, h);
+    hi = std::max(hi, h);
+  }
+  if (lo > hi) lo = hi = 0.0F;
+  const double span = hi > lo ? hi - lo : 1.0;
+  std::string out =
+      "P5\n" + std::to_string(g.geometry.nx) + " " + std::to_string(g.geometry.ny) + "\n65535\n";
+  out.reserve(out.size() + 2 * g.geometry.cell_count());
+  for (int row = 0; row < g.geometry.ny; ++row) {
+    for (int i = 0; i < g.geometry.nx; ++i) {
+      const float h = g.at(i, g.geometry.ny - 1 - row);
+      const unsigned grey =
+          std::isnan(h) ? 0U : static_cast<unsigned>(std::lround((h - lo) / span * 65535.0));
+      out.push_back(static_cast<char>(grey >> 8U));
+      out.push_back(static_cast<char>(grey & 0xFFU));
+    }
+  }
+  io::write_file_atomic(path, out);
+  return {lo, hi};
+}
+
+void write_csv_heightmap(const std::string& path, const HeightGrid& g) {
+  g.validate("height grid for '" + path + "'");
+  std::ostringstream out;
+  out.precision(9);
+  for (int row = 0; row < g.geometry.ny; ++row) {
+    for (int i = 0; i < g.geometry.nx; ++i) {
+      if (i > 0) out << ',';
+      const float h = g.at(i, g.geometry.ny - 1 - row);
+      if (!std::isnan(h)) out << h;
+    }
+    out << '\n';
+  }
+  io::write_file_atomic(path, out.str());
+}
+
+HeightGrid read_ihmc_heightmap(const std::string& path) {
+  const std::string text = io::read_file(path, "IHMC height map");
+  const auto fail = [&](const std::string& what) -> void {
+    throw Error("IHMC height map '" + path + "': " + what);
+  };
+  nlohmann::json doc = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (doc.is_discarded()) fail("not valid JSON");
+  if (!doc.is_object() || doc.size() != 1)
+    fail("expected one object keyed by the message type name");
+  const nlohmann::json& m = doc.begin().value();
+  if (!m.is_object()) fail("the message is not an object");
+  const auto number = [&](const char* key) {
+    if (!m.contains(key) || !m.at(key).is_number())
+      fail(std::string("missing number '") + key + "'");
+    const double v = m.at(key).get<double>();
+    if (!std::isfinite(v)) fail(std::string("'") + key + "' is not finite");
+    return v;
+  };
+  const double res = number("xy_resolution");
+  const double size = number("grid_size_xy");
+  const double cx = number("grid_center_x"), cy = number("grid_center_y");
+  const double ground = number("estimated_ground_height");
+  if (!(res > 0.0)) fail("xy_resolution must be positive, got " + std::to_string(res));
+  if (!(size > 0.0) || size / res > 1e5)
+    fail("grid_size_xy " + std::to_string(size) + " is not a sensible grid size");
+  if (!m.contains("keys") || !m.at("keys").is_array() || !m.contains("heights") ||
+      !m.at("heights").is_array())
+    fail("missing arrays 'keys' and 'heights'");
+  const auto& keys = m.at("keys");
+  const auto& heights = m.at("heights");
+  if (keys.size() != heights.size())
+    fail(std::to_string(keys.size()) + " keys but " + std::to_string(heights.size()) + " heights");
+  // IHMC's HeightMapTools: centre index c = round(size / (2 res)), N = 2c + 1
+  // cells a side, key = xi + yi·N, cell centre = (index − c)·res + centre.
+  const long long c = std::llround(size / (2.0 * res));
+  const long long n = 2 * c + 1;
+  HeightGrid g;
+  g.geometry.cell_m = res;
+  g.geometry.nx = g.geometry.ny = static_cast<int>(n);
+  g.geometry.origin_W = {cx - (static_cast<double>(c) + 0.5) * res,
+                         cy - (static_cast<double>(c) + 0.5) * res};
+  g.height_m.assign(g.geometry.cell_count(), static_cast<float>(ground));
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    if (!keys[k].is_number_integer()) fail("key " + std::to_string(k) + " is not an integer");
+    if (!heights[k].is_number()) fail("height " + std::to_string(k) + " is not a number");
+    const long long key = keys[k].get<long long>();
+    const double h = heights[k].get<double>();
+    if (key < 0 || key >= n * n)
+      fail("key " + std::to_string(key) + " is off the " + std::to_string(n) + " x " +
+           std::to_string(n) + " grid");
+    if (!std::isfinite(h)) fail("height " + std::to_string(k) + " is not finite");
+    g.height_m[static_cast<std::size_t>(key)] = static_cast<float>(h);  // key = xi + yi·N
+  }
+  return g;
+}
+
+}  // namespace footfall::terrain

@@ -1,0 +1,286 @@
+// The one translation unit that includes OctoMap.
+#include "footfall/terrain/terrain.hpp"
+
+#include <octomap/AbstractOcTree.h>
+#include <octomap/OcTree.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <vector>
+
+#include "footfall/error.hpp"
+#include "footfall/io/atomic_file.hpp"
+
+namespace footfall::terrain {
+
+namespace {
+
+constexpr double kBytesPerVoxel = 100.0;  // OcTreeNode plus its share of inner nodes, measured
+
+bool ends_with(const std::string& s, std::string_view suffix) {
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::unique_ptr<octomap::OcTree> read_tree(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw Error("octree file '" + path + "': no such file");
+  if (std::filesystem::file_size(path, ec) == 0)
+    throw Error("octree file '" + path + "': file is empty");
+  std::unique_ptr<octomap::OcTree> tree;
+  if (ends_with(path, ".bt")) {
+    tree = std::make_unique<octomap::OcTree>(0.1);
+    // readBinary reports damage with `false` but may leave the tree half
+    // filled: the tree is discarded then, never returned.
+    if (!tree->readBinary(path))
+      throw Error("octree file '" + path +
+                  "': not a readable binary octree (.bt): bad header, "
+                  "truncated or damaged data");
+  } else if (ends_with(path, ".ot")) {
+    std::ifstream in(path, std::ios::binary);
+    std::unique_ptr<octomap::AbstractOcTree> abstract(octomap::AbstractOcTree::read(in));
+    if (!abstract) throw Error("octree file '" + path + "': not a readable octree (.ot)");
+    auto* occupancy = dynamic_cast<octomap::OcTree*>(abstract.get());
+    if (occupancy == nullptr)
+      throw Error("octree file '" + path + "': holds a " + abstract->getTreeType() +
+                  ", not an occupancy OcTree");
+    // AbstractOcTree::read returns a partly filled tree for a truncated .ot
+    // without saying so; the stream's failure bit does say it.
+    if (in.fail())
+      throw Error("octree file '" + path + "': truncated or damaged octree data (.ot)");
+    abstract.release();
+    tree.reset(occupancy);
+  } else {
+    throw Error("octree file '" + path + "': unknown extension (expected .bt or .ot)");
+  }
+  if (tree->getNumLeafNodes() == 0) throw Error("octree file '" + path + "': the octree is empty");
+  const double res = tree->getResolution();
+  if (!(res > 0.0) || !std::isfinite(res))
+    throw Error("octree file '" + path + "': resolution " + std::to_string(res) +
+                " is not positive");
+  return tree;
+}
+
+/// An occupied z-interval of one grid column.
+struct Span {
+  std::uint32_t column;
+  float z_lo, z_hi;
+};
+
+}  // namespace
+
+struct Terrain::Impl {
+  std::unique_ptr<octomap::OcTree> tree;
+};
+
+Terrain::Terrain() : impl_(std::make_unique<Impl>()) {
+  impl_->tree = std::make_unique<octomap::OcTree>(0.1);
+}
+Terrain::~Terrain() = default;
+Terrain::Terrain(Terrain&&) noexcept = default;
+Terrain& Terrain::operator=(Terrain&&) noexcept = default;
+
+void SampleOptions::validate() const {
+  if (!(cell_m >= 0.0) || !std::isfinite(cell_m))
+    throw Error("sample options: cell_m must be 0 (the octree's resolution) or positive, got " +
+                std::to_string(cell_m));
+  if (!(ceiling_clearance_m > 0.0) || !std::isfinite(ceiling_clearance_m))
+    throw Error("sample options: ceiling_clearance_m must be positive and finite, got " +
+                std::to_string(ceiling_clearance_m));
+  if (std::isnan(max_surface_z_m)) throw Error("sample options: max_surface_z_m is NaN");
+  if (!min_W.allFinite() || !max_W.allFinite())
+    throw Error("sample options: the sampling window is not finite");
+  foothold.validate();
+}
+
+Terrain Terrain::load(const std::string& path) {
+  Terrain t;
+  t.impl_->tree = read_tree(path);
+  return t;
+}
+
+Terrain Terrain::from_heights(const HeightGrid& g, const BuildOptions& options) {
+  g.validate("height grid");
+  if (options.fill_voxels < 1)
+    throw Error("terrain build options: fill_voxels must be at least 1, got " +
+                std::to_string(options.fill_voxels));
+  const std::size_t supported = static_cast<std::size_t>(
+      std::count_if(g.height_m.begin(), g.height_m.end(), [](float h) { return !std::isnan(h); }));
+  const double need = static_cast<double>(supported) * options.fill_voxels * kBytesPerVoxel;
+  if (need > static_cast<double>(options.max_bytes))
+    throw Error("height grid: its octree needs about " +
+                std::to_string(static_cast<long long>(need)) + " bytes, over the limit of " +
+                std::to_string(options.max_bytes) + " bytes");
+  const double res = g.geometry.cell_m;
+  Terrain t;
+  t.impl_->tree = std::make_unique<octomap::OcTree>(res);
+  octomap::OcTree& tree = *t.impl_->tree;
+  // Keys by integer arithmetic from one corner: accumulating coordinates in
+  // floating point skips and doubles voxels (api-crib §3).
+  const Eigen::Vector2d c0 = g.geometry.centre_W(0, 0);
+  const Eigen::Vector2d c1 = g.geometry.centre_W(g.geometry.nx - 1, g.geometry.ny - 1);
+  octomap::OcTreeKey k0, k1;
+  if (!tree.coordToKeyChecked(c0.x(), c0.y(), 0.0, k0) ||
+      !tree.coordToKeyChecked(c1.x(), c1.y(), 0.0, k1))
+    throw Error("height grid: extends beyond the octree's addressable range at " +
+                std::to_string(res) + " m voxels");
+  for (int j = 0; j < g.geometry.ny; ++j) {
+    for (int i = 0; i < g.geometry.nx; ++i) {
+      const float h = g.at(i, j);
+      if (std::isnan(h)) continue;
+      octomap::OcTreeKey top;
+      // The voxel holding h − res/2: its top face is within res/2 of h.
+      if (!tree.coordToKeyChecked(c0.x(), c0.y(), h - 0.5 * res, top))
+        throw Error("height grid: height " + std::to_string(h) + " m is out of the octree's range");
+      for (int f = 0; f < options.fill_voxels; ++f) {
+        octomap::OcTreeKey k(static_cast<octomap::key_type>(k0[0] + i),
+                             static_cast<octomap::key_type>(k0[1] + j),
+                             static_cast<octomap::key_type>(top[2] - f));
+        tree.updateNode(k, true, /*lazy_eval=*/true);
+      }
+    }
+  }
+  tree.updateInnerOccupancy();
+  tree.prune();
+  return t;
+}
+
+void Terrain::save(const std::string& path) const {
+  std::ostringstream out(std::ios::binary);
+  bool ok = false;
+  if (ends_with(path, ".bt")) {
+    ok = impl_->tree->writeBinaryConst(out);
+  } else if (ends_with(path, ".ot")) {
+    ok = impl_->tree->write(out);
+  } else {
+    throw Error("terrain file '" + path + "': unknown extension (expected .bt or .ot)");
+  }
+  if (!ok) throw Error("terrain file '" + path + "': the octree could not be serialised");
+  io::write_file_atomic(path, out.str());
+}
+
+OctreeInfo Terrain::info() const {
+  const octomap::OcTree& tree = *impl_->tree;
+  OctreeInfo info;
+  info.resolution_m = tree.getResolution();
+  info.leaf_count = tree.getNumLeafNodes();
+  for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it)
+    if (tree.isNodeOccupied(*it)) ++info.occupied_leaf_count;
+  double x0 = 0, y0 = 0, z0 = 0, x1 = 0, y1 = 0, z1 = 0;
+  if (info.leaf_count > 0) {
+    tree.getMetricMin(x0, y0, z0);
+    tree.getMetricMax(x1, y1, z1);
+  }
+  info.min_W = {x0, y0, z0};
+  info.max_W = {x1, y1, z1};
+  return info;
+}
+
+double Terrain::resolution_m() const { return impl_->tree->getResolution(); }
+
+HeightGrid Terrain::heights(const SampleOptions& options) const {
+  options.validate();
+  const octomap::OcTree& tree = *impl_->tree;
+  if (tree.getNumLeafNodes() == 0) throw Error("terrain: the octree is empty");
+  const double res = tree.getResolution();
+  const double cell = options.cell_m > 0.0 ? options.cell_m : res;
+  Eigen::Vector2d lo = options.min_W, hi = options.max_W;
+  if (!(lo.x() < hi.x() && lo.y() < hi.y())) {
+    double x0, y0, z0, x1, y1, z1;
+    tree.getMetricMin(x0, y0, z0);
+    tree.getMetricMax(x1, y1, z1);
+    lo = {x0, y0};
+    hi = {x1, y1};
+  }
+  HeightGrid g;
+  g.geometry.cell_m = cell;
+  // Aligned with the voxel boundaries, which lie on multiples of the resolution.
+  g.geometry.origin_W = {std::floor(lo.x() / cell + 1e-9) * cell,
+                         std::floor(lo.y() / cell + 1e-9) * cell};
+  g.geometry.nx =
+      std::max(1, static_cast<int>(std::ceil((hi.x() - g.geometry.origin_W.x()) / cell - 1e-9)));
+  g.geometry.ny =
+      std::max(1, static_cast<int>(std::ceil((hi.y() - g.geometry.origin_W.y()) / cell - 1e-9)));
+  check_foothold_budget(g.geometry, options.foothold, "terrain sample");
+  const GridGeometry& geo = g.geometry;
+
+  // Every occupied leaf becomes a z-span in each column whose centre it covers
+  // (or in the one column holding it, when a leaf is smaller than a cell).
+  std::vector<Span> spans;
+  spans.reserve(tree.getNumLeafNodes());
+  for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) {
+    if (!tree.isNodeOccupied(*it)) continue;
+    const double size = it.getSize();
+    const octomap::point3d p = it.getCoordinate();
+    const double u = (p.x() - geo.origin_W.x()) / cell, v = (p.y() - geo.origin_W.y()) / cell;
+    const double half = 0.5 * size / cell;
+    int i0, i1, j0, j1;
+    if (size < cell) {
+      i0 = i1 = static_cast<int>(std::floor(u));
+      j0 = j1 = static_cast<int>(std::floor(v));
+    } else {
+      i0 = static_cast<int>(std::ceil(u - half - 0.5 - 1e-9));
+      i1 = static_cast<int>(std::ceil(u + half - 0.5 - 1e-9)) - 1;
+      j0 = static_cast<int>(std::ceil(v - half - 0.5 - 1e-9));
+      j1 = static_cast<int>(std::ceil(v + half - 0.5 - 1e-9)) - 1;
+    }
+    i0 = std::max(i0, 0);
+    j0 = std::max(j0, 0);
+    i1 = std::min(i1, geo.nx - 1);
+    j1 = std::min(j1, geo.ny - 1);
+    const auto z_lo = static_cast<float>(p.z() - 0.5 * size);
+    const auto z_hi = static_cast<float>(p.z() + 0.5 * size);
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i)
+        spans.push_back({static_cast<std::uint32_t>(j * geo.nx + i), z_lo, z_hi});
+  }
+  std::sort(spans.begin(), spans.end(), [](const Span& a, const Span& b) {
+    return a.column != b.column ? a.column < b.column : a.z_lo < b.z_lo;
+  });
+
+  g.height_m.assign(geo.cell_count(), std::numeric_limits<float>::quiet_NaN());
+  const float touch = static_cast<float>(1e-3 * res);
+  std::vector<Span> blocks;  // merged spans of one column, bottom up
+  for (std::size_t a = 0; a < spans.size();) {
+    std::size_t b = a;
+    blocks.clear();
+    for (; b < spans.size() && spans[b].column == spans[a].column; ++b) {
+      if (!blocks.empty() && spans[b].z_lo <= blocks.back().z_hi + touch)
+        blocks.back().z_hi = std::max(blocks.back().z_hi, spans[b].z_hi);
+      else
+        blocks.push_back(spans[b]);
+    }
+    // The highest block top under the ceiling limit with enough room above.
+    for (std::size_t k = blocks.size(); k-- > 0;) {
+      const double top = blocks[k].z_hi;
+      if (top > options.max_surface_z_m) continue;
+      const double room = k + 1 < blocks.size() ? blocks[k + 1].z_lo - top
+                                                : std::numeric_limits<double>::infinity();
+      if (room >= options.ceiling_clearance_m) {
+        g.height_m[spans[a].column] = static_cast<float>(top);
+        break;
+      }
+    }
+    a = b;
+  }
+  return g;
+}
+
+FootholdMap Terrain::sample(const SampleOptions& options) const {
+  return FootholdMap::from_heights(heights(options), options.foothold, "terrain sample");
+}
+
+OctreeInfo read_octree_info(const std::string& path) { return Terrain::load(path).info(); }
+
+std::string octomap_version() {
+  std::ostringstream out;
+  out << "OctoMap " << FOOTFALL_OCTOMAP_VERSION;
+  return out.str();
+}
+
+}  // namespace footfall::terrain
