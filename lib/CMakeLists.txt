@@ -3,10 +3,12 @@
 find_package(CGAL REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(ZLIB REQUIRED)
 
 add_library(footfall_core SHARED
   src/error.cpp
   src/io/atomic_file.cpp
+  src/io/image.cpp
   src/io/json_fields.cpp
   src/learning/feature_scaling.cpp
   src/learning/features.cpp
@@ -42,4 +44,4 @@ target_include_directories(footfall_core PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(footfall_core
   PUBLIC Eigen3::Eigen
-  PRIVATE CGAL::CGAL NLopt::nlopt nlohmann_json::nlohmann_json footfall_warnings)
+  PRIVATE CGAL::CGAL NLopt::nlopt nlohmann_json::nlohmann_json ZLIB::ZLIB footfall_warnings)

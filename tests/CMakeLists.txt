@@ -19,6 +19,8 @@ add_executable(footfall_core_tests
   lib/com_refine_test.cpp
   lib/step_model_test.cpp
   lib/features_test.cpp
+  lib/foothold_map_test.cpp
+  lib/step_model_terrain_test.cpp
   lib/td0_test.cpp
   lib/scorer_test.cpp
   lib/policy_test.cpp
@@ -30,7 +32,7 @@ target_link_libraries(footfall_core_tests PRIVATE footfall::core footfall_test_s
                       GTest::gtest_main footfall_warnings)
 gtest_discover_tests(footfall_core_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(footfall_terrain_tests terrain/octree_file_test.cpp)
+add_executable(footfall_terrain_tests terrain/terrain_test.cpp terrain/generators_test.cpp)
 target_link_libraries(footfall_terrain_tests PRIVATE footfall::terrain footfall_test_support
                       GTest::gtest_main footfall_warnings)
 gtest_discover_tests(footfall_terrain_tests DISCOVERY_TIMEOUT 60)

@@ -7,6 +7,8 @@ add_executable(footfall
   progress.cpp
   model_options.cpp
   report_table.cpp
+  terrain_command.cpp
+  terrain_walks.cpp
   train_command.cpp
   walk_command.cpp
 )

@@ -2,6 +2,7 @@
 // exits with status 2; anything unexpected exits with status 1.
 
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <span>
@@ -21,15 +22,17 @@ constexpr const char* kUsage =
     "Plans where a quadruped puts its feet, with a value learned by TD(0).\n"
     "\n"
     "commands:\n"
-    "  train    learn weights on flat ground (--preset seed-report: the report's experiment)\n"
+    "  train    learn weights on flat ground or a terrain (--preset seed-report: the report's\n"
+    "           experiment)\n"
     "  walk     walk greedily with learned weights or a baseline scorer\n"
+    "  terrain  generate, import, inspect and sample terrain (OctoMap .bt/.ot)\n"
     "\n"
     "  footfall <command> --help   explains every option of a command\n"
     "  footfall --version          prints the versions of footfall and its libraries\n";
 
 int run(int argc, char** argv) {
   if (argc < 2) {
-    std::cerr << kUsage;
+    std::fputs(kUsage, stderr);
     return 2;
   }
   const std::string command = argv[1];
@@ -46,12 +49,22 @@ int run(int argc, char** argv) {
   }
   if (command == "train") return footfall::cli::train_command(rest);
   if (command == "walk") return footfall::cli::walk_command(rest);
-  throw footfall::Error("unknown command '" + command + "' (expected train or walk; see --help)");
+  if (command == "terrain") return footfall::cli::terrain_command(rest);
+  throw footfall::Error("unknown command '" + command +
+                        "' (expected train, walk or terrain; see --help)");
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  // OctoMap writes progress chatter ("Reading binary octree type OcTree")
+  // to std::cerr and has no switch for it. The tool itself writes to stderr
+  // with stdio only, so the C++ streams are muted here (and fprintf chatter
+  // around octree I/O by QuietStderr); FOOTFALL_VERBOSE=1 keeps both.
+  if (std::getenv("FOOTFALL_VERBOSE") == nullptr) {
+    std::cerr.rdbuf(nullptr);
+    std::clog.rdbuf(nullptr);
+  }
   try {
     return run(argc, argv);
   } catch (const footfall::Error& e) {

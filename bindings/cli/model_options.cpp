@@ -1,23 +1,70 @@
 #include "model_options.hpp"
 
+#include <charconv>
+#include <cmath>
+
 #include "footfall/error.hpp"
+#include "quiet_stderr.hpp"
 
 namespace footfall::cli {
 
 namespace {
 constexpr double kFlatPathLength_m = 1000.0;
-}
+constexpr double kEdgeInset_m = 0.4;  // default start and goal distance from the map's x edges
+}  // namespace
 
-std::vector<OptionSpec> model_option_specs(const std::string& default_com) {
+std::vector<OptionSpec> sample_option_specs() {
   return {
-      {"robot", "NAME", "robot preset: small or medium", ""},
-      {"grid", "NAME", "action grid: seed70 or seed70-zero", ""},
-      {"com", "RULE", "COM shift rule: fixed, centroid, incentre or refine", default_com},
+      {"cell", "M", "foothold cell size [m] (default: the robot's action-grid cell)", ""},
+      {"clearance", "M", "free height a surface needs above it to be walkable [m]", "0.35"},
+      {"max-surface-z", "M", "ignore surfaces above this height (a ceiling's top) [m]", ""},
   };
 }
 
-StepModel make_flat_model(const Args& args, ComRule rule, const RobotModel* robot_default,
-                          const ActionGrid* grid_default) {
+std::vector<OptionSpec> model_option_specs(const std::string& default_com) {
+  std::vector<OptionSpec> specs{
+      {"robot", "NAME", "robot preset: small or medium", ""},
+      {"grid", "NAME", "action grid: seed70 or seed70-zero", ""},
+      {"com", "RULE", "COM shift rule: fixed, centroid, incentre or refine", default_com},
+      {"terrain", "FILE", "walk on this terrain (.bt or .ot) instead of flat ground", ""},
+      {"start", "X,Y,YAW", "start pose on the terrain [m, m, rad]", ""},
+      {"goal", "X,Y", "goal on the terrain [m]; the path runs straight from the start", ""},
+  };
+  for (auto& s : sample_option_specs()) specs.push_back(s);
+  return specs;
+}
+
+std::vector<double> number_list(const Args& args, const std::string& name, std::size_t count) {
+  const std::string text = args.str(name);
+  std::vector<double> out;
+  std::size_t a = 0;
+  while (a <= text.size()) {
+    std::size_t b = text.find(',', a);
+    if (b == std::string::npos) b = text.size();
+    double v = 0.0;
+    const auto r = std::from_chars(text.data() + a, text.data() + b, v);
+    if (a == b || r.ec != std::errc() || r.ptr != text.data() + b || !std::isfinite(v))
+      throw Error("option '--" + name + "': '" + text +
+                  "' is not a list of finite numbers separated by commas");
+    out.push_back(v);
+    a = b + 1;
+  }
+  if (count != 0 && out.size() != count)
+    throw Error("option '--" + name + "': expected " + std::to_string(count) + " numbers, got " +
+                std::to_string(out.size()));
+  return out;
+}
+
+terrain::SampleOptions sample_options(const Args& args, double default_cell_m) {
+  terrain::SampleOptions o;
+  o.cell_m = args.given("cell") ? args.number("cell", 1e-4, 10.0) : default_cell_m;
+  o.ceiling_clearance_m = args.number("clearance", 1e-3, 100.0);
+  if (args.given("max-surface-z")) o.max_surface_z_m = args.number("max-surface-z", -1e4, 1e4);
+  return o;
+}
+
+StepModel make_model(const Args& args, ComRule rule, const RobotModel* robot_default,
+                     const ActionGrid* grid_default) {
   StepModelConfig c;
   if (args.given("robot") || robot_default == nullptr) {
     c.robot = robot_preset(args.given("robot") ? args.str("robot") : "small");
@@ -31,7 +78,37 @@ StepModel make_flat_model(const Args& args, ComRule rule, const RobotModel* robo
     c.grid = *grid_default;
   }
   c.com_rule = rule;
-  return StepModel(c, ReferencePath::straight(Eigen::Vector2d::Zero(), 0.0, kFlatPathLength_m));
+  if (!args.given("terrain")) {
+    for (const char* o : {"start", "goal", "cell", "max-surface-z"})
+      if (args.given(o)) throw Error(std::string("option '--") + o + "' needs --terrain");
+    return StepModel(c, ReferencePath::straight(Eigen::Vector2d::Zero(), 0.0, kFlatPathLength_m));
+  }
+  const terrain::Terrain t = [&] {
+    const QuietStderr quiet;
+    return terrain::Terrain::load(args.str("terrain"));
+  }();
+  auto map = std::make_shared<FootholdMap>(t.sample(sample_options(args, c.grid.cell_m)));
+  const GridGeometry& g = map->geometry();
+  const double mid_y = 0.5 * (g.origin_W.y() + g.max_W().y());
+  Eigen::Vector2d start(g.origin_W.x() + kEdgeInset_m, mid_y);
+  double yaw = 0.0;
+  if (args.given("start")) {
+    const auto v = number_list(args, "start", 3);
+    start = {v[0], v[1]};
+    yaw = v[2];
+  }
+  Eigen::Vector2d goal(g.max_W().x() - kEdgeInset_m, start.y());
+  if (args.given("goal")) {
+    const auto v = number_list(args, "goal", 2);
+    goal = {v[0], v[1]};
+  } else if (args.given("start")) {
+    goal = start + 2.0 * Eigen::Vector2d(std::cos(yaw), std::sin(yaw));
+  }
+  if ((goal - start).norm() < 1e-3)
+    throw Error("options '--start' and '--goal': the goal coincides with the start");
+  c.terrain = std::move(map);
+  StepModel model(c, ReferencePath({start, goal}));
+  return model;
 }
 
 }  // namespace footfall::cli

@@ -1,18 +1,36 @@
 #pragma once
-// Options shared by the commands that build a walk model (robot, grid, COM rule).
+// Options shared by the commands that build a walk model (robot, grid, COM
+// rule, terrain, start and goal).
 
+#include <Eigen/Core>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "args.hpp"
 #include "footfall/learning/step_model.hpp"
+#include "footfall/terrain/terrain.hpp"
 
 namespace footfall::cli {
 
-/// --robot, --grid, --com with the given defaults.
+/// --robot, --grid, --com (with the given default), --terrain and its sampling
+/// options, --start, --goal.
 std::vector<OptionSpec> model_option_specs(const std::string& default_com);
-/// A flat-ground model with a straight path along +x from the origin; --robot
-/// and --grid override the defaults (the small robot and seed70 when null).
-StepModel make_flat_model(const Args& args, ComRule rule, const RobotModel* robot_default = nullptr,
-                          const ActionGrid* grid_default = nullptr);
+
+/// --cell, --clearance, --max-surface-z: how a terrain is sampled into footholds.
+std::vector<OptionSpec> sample_option_specs();
+terrain::SampleOptions sample_options(const Args& args, double default_cell_m);
+
+/// "x,y" or "x,y,yaw" as numbers; `count` of them (0: any number, at least
+/// one). @throws Error naming the option.
+std::vector<double> number_list(const Args& args, const std::string& name, std::size_t count);
+
+/// A walk model. Without --terrain: flat ground and a straight path along +x
+/// from the origin. With it: the terrain's footholds, and a straight path from
+/// --start (default: 0.4 m in from the map's −x edge, mid-width, facing +x) to
+/// --goal (default: 0.4 m before the +x edge). --robot and --grid override the
+/// defaults (the small robot and seed70 when null).
+StepModel make_model(const Args& args, ComRule rule, const RobotModel* robot_default = nullptr,
+                     const ActionGrid* grid_default = nullptr);
 
 }  // namespace footfall::cli

@@ -10,6 +10,7 @@
 #include "model_options.hpp"
 #include "progress.hpp"
 #include "report_table.hpp"
+#include "terrain_walks.hpp"
 
 namespace footfall::cli {
 
@@ -20,14 +21,16 @@ Args train_args() {
       {"preset", "NAME",
        "footfall (the defaults below), report-literal (the report's setting: literal update, "
        "fixed rule, raw features, gamma 1, argmax V(s')), seed-report (run the report's "
-       "experiment side by side with footfall's and print the table), or com-rules (the "
-       "learned scorer under each COM rule, same seeds)",
+       "experiment side by side with footfall's and print the table), com-rules (the "
+       "learned scorer under each COM rule, same seeds), terrain (terrain39 features, alpha "
+       "0.01: for --terrain) or terrain-kinds (train and walk on every generated terrain kind "
+       "and difficulty, and print the table)",
        "footfall"},
       {"trajectories", "N", "training episodes", "100"},
       {"transitions", "N", "stop after N transitions in all (0: no limit)", "0"},
       {"step-cap", "N", "longest episode and evaluation walk, in steps", "1000"},
       {"seed", "S", "random seed (exploration and tie-breaks)", "1"},
-      {"features", "NAME", "feature set: seed35 or seed23", "seed35"},
+      {"features", "NAME", "feature set: seed35, seed23 or terrain39", "seed35"},
       {"scaling", "MODE", "feature scaling: scaled or raw", "scaled"},
       {"update", "RULE", "TD(0) update: correct or seed-literal", "correct"},
       {"target", "MODE", "greedy target: afterstate (r + gamma V(s')) or value-only (V(s'))",
@@ -37,18 +40,24 @@ Args train_args() {
       {"epsilon", "E", "exploration probability while training", "0.1"},
       {"out", "FILE", "write the learned weights here (JSON)", ""},
       {"json", "FILE", "write the results here (JSON)", ""},
-      {"seeds", "N", "seed-report, com-rules: seeds per strategy", "5"},
-      {"threads", "N", "seed-report, com-rules: worker threads", "2"},
+      {"seeds", "N", "seed-report, com-rules, terrain-kinds: seeds per strategy or case", "5"},
+      {"threads", "N", "seed-report, com-rules, terrain-kinds: worker threads", "2"},
+      {"difficulties", "LIST", "terrain-kinds: difficulties, comma-separated", "0.3,0.6,1"},
       {"quiet", "", "no progress output", ""},
   };
   for (auto& s : model_option_specs("incentre")) specs.push_back(s);
-  return Args("footfall train [options]",
-              "Learns a linear value with TD(0) on flat ground, then walks greedily with it.",
-              std::move(specs));
+  return Args(
+      "footfall train [options]",
+      "Learns a linear value with TD(0) on flat ground or a terrain, then walks greedily with it.",
+      std::move(specs));
 }
 
 void apply_preset(const std::string& preset, TrainOptions& t, std::string& com) {
   if (preset == "footfall") return;
+  if (preset == "terrain" || preset == "terrain-kinds") {
+    t = terrain_training();
+    return;
+  }
   if (preset == "report-literal") {
     t.update = UpdateRule::kSeedLiteral;
     t.scaling = Scaling::kRaw;
@@ -58,7 +67,8 @@ void apply_preset(const std::string& preset, TrainOptions& t, std::string& com) 
     return;
   }
   throw Error("unknown preset '" + preset +
-              "' (expected footfall, report-literal, seed-report or com-rules)");
+              "' (expected footfall, report-literal, seed-report, com-rules, terrain or "
+              "terrain-kinds)");
 }
 
 TrainOptions train_options(const Args& a, std::string& com) {
@@ -82,7 +92,8 @@ TrainOptions train_options(const Args& a, std::string& com) {
 
 int run_experiment(const Args& a, const std::string& preset) {
   for (const char* single : {"out", "features", "scaling", "update", "target", "alpha", "gamma",
-                             "epsilon", "com", "seed", "transitions", "robot", "grid"})
+                             "epsilon", "com", "seed", "transitions", "robot", "grid", "terrain",
+                             "start", "goal", "cell", "max-surface-z"})
     if (a.given(single))
       throw Error(std::string("option '--") + single + "' does not apply to --preset " + preset);
   ReportOptions o;
@@ -116,9 +127,28 @@ int train_command(std::span<char* const> argv) {
   }
   if (a.str("preset") == "seed-report" || a.str("preset") == "com-rules")
     return run_experiment(a, a.str("preset"));
+  if (a.str("preset") == "terrain-kinds") {
+    for (const char* single : {"out", "com", "seed", "transitions", "robot", "grid", "terrain",
+                               "start", "goal", "cell", "max-surface-z"})
+      if (a.given(single))
+        throw Error(std::string("option '--") + single +
+                    "' does not apply to --preset terrain-kinds");
+    TerrainWalkOptions o;
+    o.difficulties = number_list(a, "difficulties", 0);
+    for (double d : o.difficulties)
+      if (!(d >= 0.0 && d <= 1.0))
+        throw Error("option '--difficulties': " + std::to_string(d) + " is outside [0, 1]");
+    o.seeds = static_cast<int>(a.integer("seeds", 1, 1000));
+    if (!a.given("seeds")) o.seeds = 3;
+    std::string ignored;
+    o.train = train_options(a, ignored);  // the terrain preset, then the options given
+    if (a.given("step-cap")) o.step_cap = static_cast<int>(a.integer("step-cap", 1, 1'000'000));
+    o.threads = static_cast<int>(a.integer("threads", 1, 256));
+    return run_terrain_walks(o, a.flag("quiet"), a.given("json") ? a.str("json") : "");
+  }
   std::string com;
   const TrainOptions t = train_options(a, com);
-  const StepModel model = make_flat_model(a, com_rule_from_string(com));
+  const StepModel model = make_model(a, com_rule_from_string(com));
   Progress bar("training", t.trajectories, a.flag("quiet"));
   const auto t0 = std::chrono::steady_clock::now();
   const TrainResult r =
@@ -131,9 +161,11 @@ int train_command(std::span<char* const> argv) {
   std::printf("trained %zu trajectories (%lld transitions) in %.2f s%s\n", r.episode_steps.size(),
               static_cast<long long>(r.transitions), seconds,
               r.diverged ? "; weights diverged, training stopped" : "");
-  std::printf("greedy walk (%s rule): %d steps, ended by %s, min margin %.4f m, mean %.4f m\n",
-              com.c_str(), w.steps, std::string(to_string(w.end)).c_str(), w.min_margin_m,
-              w.mean_margin_m);
+  std::printf(
+      "greedy walk (%s rule): %d steps, ended by %s, %.3f m forward, min margin %.4f m, mean %.4f "
+      "m\n",
+      com.c_str(), w.steps, std::string(to_string(w.end)).c_str(), w.progress_m, w.min_margin_m,
+      w.mean_margin_m);
   const WeightsFile file{
       r.value, model.config().robot, model.config().grid, model.config().com_rule,
       t,       r.transitions,        r.diverged};

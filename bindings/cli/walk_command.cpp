@@ -26,9 +26,10 @@ Args walk_args() {
       {"json", "FILE", "write steps, falls, min_margin, mean_margin here (JSON)", ""},
   };
   for (auto& s : model_option_specs("")) specs.push_back(s);
-  return Args("footfall walk --weights FILE [options]",
-              "Walks greedily on flat ground with a learned value or a baseline scorer.",
-              std::move(specs));
+  return Args(
+      "footfall walk --weights FILE [options]",
+      "Walks greedily on flat ground or a terrain with a learned value or a baseline scorer.",
+      std::move(specs));
 }
 
 void write_walk_json(const std::string& path, const WalkResult& w, std::string_view scorer,
@@ -42,6 +43,7 @@ void write_walk_json(const std::string& path, const WalkResult& w, std::string_v
                             {"end", std::string(to_string(w.end))},
                             {"min_margin", w.min_margin_m},
                             {"mean_margin", w.mean_margin_m},
+                            {"progress", w.progress_m},
                             {"com_fallbacks", w.com_fallbacks}};
   io::write_file_atomic(path, j.dump(2) + "\n");
 }
@@ -63,8 +65,8 @@ int walk_command(std::span<char* const> argv) {
   const ComRule rule = a.given("com")        ? com_rule_from_string(a.str("com"))
                        : weights.has_value() ? weights->com_rule
                                              : ComRule::kIncentre;
-  const StepModel model = make_flat_model(a, rule, weights ? &weights->robot : nullptr,
-                                          weights ? &weights->grid : nullptr);
+  const StepModel model =
+      make_model(a, rule, weights ? &weights->robot : nullptr, weights ? &weights->grid : nullptr);
   std::unique_ptr<Scorer> scorer;
   if (scorer_name == "learned") {
     scorer = std::make_unique<LearnedScorer>(weights->value, weights->training.gamma,
@@ -82,9 +84,11 @@ int walk_command(std::span<char* const> argv) {
       walk(model, *scorer,
            WalkOptions{.max_steps = static_cast<int>(a.integer("steps", 0, 100'000'000)),
                        .seed = a.seed("seed")});
-  std::printf("%s scorer, %s rule: %d steps, ended by %s, min margin %.4f m, mean %.4f m\n",
-              scorer_name.c_str(), std::string(to_string(rule)).c_str(), w.steps,
-              std::string(to_string(w.end)).c_str(), w.min_margin_m, w.mean_margin_m);
+  std::printf(
+      "%s scorer, %s rule: %d steps, ended by %s, %.3f m forward, min margin %.4f m, mean "
+      "%.4f m\n",
+      scorer_name.c_str(), std::string(to_string(rule)).c_str(), w.steps,
+      std::string(to_string(w.end)).c_str(), w.progress_m, w.min_margin_m, w.mean_margin_m);
   if (a.given("json")) write_walk_json(a.str("json"), w, scorer_name, rule);
   return 0;
 }

@@ -104,22 +104,11 @@ Terrain Terrain::load(const std::string& path) {
   return t;
 }
 
-Terrain Terrain::from_heights(const HeightGrid& g, const BuildOptions& options) {
-  g.validate("height grid");
-  if (options.fill_voxels < 1)
-    throw Error("terrain build options: fill_voxels must be at least 1, got " +
-                std::to_string(options.fill_voxels));
-  const std::size_t supported = static_cast<std::size_t>(
-      std::count_if(g.height_m.begin(), g.height_m.end(), [](float h) { return !std::isnan(h); }));
-  const double need = static_cast<double>(supported) * options.fill_voxels * kBytesPerVoxel;
-  if (need > static_cast<double>(options.max_bytes))
-    throw Error("height grid: its octree needs about " +
-                std::to_string(static_cast<long long>(need)) + " bytes, over the limit of " +
-                std::to_string(options.max_bytes) + " bytes");
+namespace {
+
+/// Voxelises one height grid into `tree` (whose resolution is the grid's cell).
+void add_layer(octomap::OcTree& tree, const HeightGrid& g, const BuildOptions& options) {
   const double res = g.geometry.cell_m;
-  Terrain t;
-  t.impl_->tree = std::make_unique<octomap::OcTree>(res);
-  octomap::OcTree& tree = *t.impl_->tree;
   // Keys by integer arithmetic from one corner: accumulating coordinates in
   // floating point skips and doubles voxels (api-crib §3).
   const Eigen::Vector2d c0 = g.geometry.centre_W(0, 0);
@@ -138,15 +127,46 @@ Terrain Terrain::from_heights(const HeightGrid& g, const BuildOptions& options) 
       if (!tree.coordToKeyChecked(c0.x(), c0.y(), h - 0.5 * res, top))
         throw Error("height grid: height " + std::to_string(h) + " m is out of the octree's range");
       for (int f = 0; f < options.fill_voxels; ++f) {
-        octomap::OcTreeKey k(static_cast<octomap::key_type>(k0[0] + i),
-                             static_cast<octomap::key_type>(k0[1] + j),
-                             static_cast<octomap::key_type>(top[2] - f));
+        const octomap::OcTreeKey k(static_cast<octomap::key_type>(k0[0] + i),
+                                   static_cast<octomap::key_type>(k0[1] + j),
+                                   static_cast<octomap::key_type>(top[2] - f));
         tree.updateNode(k, true, /*lazy_eval=*/true);
       }
     }
   }
-  tree.updateInnerOccupancy();
-  tree.prune();
+}
+
+}  // namespace
+
+Terrain Terrain::from_heights(const HeightGrid& g, const BuildOptions& options) {
+  return from_layers({g}, options);
+}
+
+Terrain Terrain::from_layers(const std::vector<HeightGrid>& layers, const BuildOptions& options) {
+  if (layers.empty()) throw Error("terrain build: no height grids given");
+  if (options.fill_voxels < 1)
+    throw Error("terrain build options: fill_voxels must be at least 1, got " +
+                std::to_string(options.fill_voxels));
+  std::size_t supported = 0;
+  for (const HeightGrid& g : layers) {
+    g.validate("height grid");
+    if (g.geometry.cell_m != layers.front().geometry.cell_m)
+      throw Error("terrain build: height grids have different cell sizes (" +
+                  std::to_string(g.geometry.cell_m) + " and " +
+                  std::to_string(layers.front().geometry.cell_m) + " m)");
+    supported += static_cast<std::size_t>(std::count_if(g.height_m.begin(), g.height_m.end(),
+                                                        [](float h) { return !std::isnan(h); }));
+  }
+  const double need = static_cast<double>(supported) * options.fill_voxels * kBytesPerVoxel;
+  if (need > static_cast<double>(options.max_bytes))
+    throw Error("height grid: its octree needs about " +
+                std::to_string(static_cast<long long>(need)) + " bytes, over the limit of " +
+                std::to_string(options.max_bytes) + " bytes");
+  Terrain t;
+  t.impl_->tree = std::make_unique<octomap::OcTree>(layers.front().geometry.cell_m);
+  for (const HeightGrid& g : layers) add_layer(*t.impl_->tree, g, options);
+  t.impl_->tree->updateInnerOccupancy();
+  t.impl_->tree->prune();
   return t;
 }
 

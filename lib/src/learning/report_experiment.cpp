@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "footfall/error.hpp"
+#include "footfall/parallel.hpp"
 
 namespace footfall {
 
@@ -119,25 +120,18 @@ std::vector<StrategyResult> run_report_experiment(const std::vector<Strategy>& s
       jobs.push_back({s, static_cast<std::size_t>(k)});
     }
   }
-  std::atomic<std::size_t> next{0};
-  std::mutex progress_mutex;
-  int done = 0;
-  auto worker = [&] {
-    for (std::size_t i = next++; i < jobs.size(); i = next++) {
-      const Job& job = jobs[i];
-      StrategyResult& r = results[job.strategy];
-      RunOutcome out = run_one(r.strategy, r.seeds[job.seed_index], o);
-      r.walks[job.seed_index] = std::move(out.walk);
-      const std::scoped_lock lock(progress_mutex);
-      r.diverged += out.diverged ? 1 : 0;
-      ++done;
-      if (on_run) on_run(done, static_cast<int>(jobs.size()));
-    }
-  };
-  std::vector<std::jthread> pool;
-  const int n = std::min<int>(o.threads, static_cast<int>(jobs.size()));
-  for (int t = 0; t < n; ++t) pool.emplace_back(worker);
-  pool.clear();  // joins
+  std::mutex mutex;
+  parallel_for(
+      jobs.size(), o.threads,
+      [&](std::size_t i) {
+        const Job& job = jobs[i];
+        StrategyResult& r = results[job.strategy];
+        RunOutcome out = run_one(r.strategy, r.seeds[job.seed_index], o);
+        r.walks[job.seed_index] = std::move(out.walk);
+        const std::scoped_lock lock(mutex);
+        r.diverged += out.diverged ? 1 : 0;
+      },
+      on_run);
   for (StrategyResult& r : results) {
     double sum = 0.0;
     r.min_margin_m = std::numeric_limits<double>::infinity();

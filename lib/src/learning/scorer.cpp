@@ -1,6 +1,8 @@
 #include "footfall/learning/scorer.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <string>
 
 #include "footfall/error.hpp"
@@ -15,15 +17,17 @@ constexpr NameTable<PolicyTarget, 2> kTargets{"policy target", {"afterstate", "v
 std::string_view to_string(PolicyTarget target) { return kTargets.name(target); }
 PolicyTarget policy_target_from_string(std::string_view name) { return kTargets.parse(name); }
 
-LearnedScorer::LearnedScorer(const ValueFunction& value, double gamma, PolicyTarget target)
-    : value_(value), gamma_(gamma), target_(target) {
+LearnedScorer::LearnedScorer(const ValueFunction& value, double gamma, PolicyTarget target,
+                             double value_floor)
+    : value_(value), gamma_(gamma), target_(target), value_floor_(value_floor) {
   FOOTFALL_CHECK(gamma >= 0.0 && gamma <= 1.0, gamma);
+  FOOTFALL_CHECK(!std::isnan(value_floor), value_floor);
 }
 
 double LearnedScorer::do_score(const State& /*from*/, const Transition& t) const {
   if (target_ == PolicyTarget::kValueOnly) return value_.value(t.next);
   if (t.outcome == StepOutcome::kFall) return t.reward;
-  return t.reward + gamma_ * value_.value(t.next);
+  return t.reward + gamma_ * std::max(value_.value(t.next), value_floor_);
 }
 
 double ZeroScorer::do_score(const State& /*from*/, const Transition& t) const { return t.reward; }

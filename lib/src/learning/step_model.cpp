@@ -34,6 +34,8 @@ StepModel::StepModel(StepModelConfig config, ReferencePath path)
       std::isfinite(config_.reward.fall_reward) && std::isfinite(config_.reward.stuck_reward) &&
           std::isfinite(config_.reward.fall_epsilon_m) && config_.reward.fall_epsilon_m >= 0.0,
       config_.reward.fall_reward, config_.reward.stuck_reward, config_.reward.fall_epsilon_m);
+  FOOTFALL_CHECK(config_.goal_tolerance_m >= 0.0 && std::isfinite(config_.goal_tolerance_m),
+                 config_.goal_tolerance_m);
 }
 
 bool StepModel::legs_reach(const Stance& stance, const Eigen::Matrix3d& R_WB) const {

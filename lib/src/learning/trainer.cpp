@@ -72,6 +72,10 @@ struct EpisodeRunner {
       if (!update(td_error(chosen.reward, v_next, value.value(phi_s), options.gamma, terminal)))
         return -1;
       if (terminal) return step;
+      // Arriving ends the episode like the step cap does: the update above
+      // bootstrapped. Treating the goal as terminal (V = 0) would teach the
+      // value to avoid it, since every stable step earns a positive margin.
+      if (model.reached_goal(chosen.next)) return step + 1;
       s = chosen.next;
       phi_s = phi_next;
     }

@@ -9,7 +9,7 @@
 namespace footfall {
 
 std::string_view to_string(WalkEnd end) {
-  static constexpr std::array<std::string_view, 3> kNames{"cap", "fall", "stuck"};
+  static constexpr std::array<std::string_view, 4> kNames{"cap", "fall", "stuck", "goal"};
   return kNames[static_cast<std::size_t>(end)];
 }
 
@@ -43,6 +43,12 @@ WalkResult walk(const StepModel& model, const Scorer& scorer, const WalkOptions&
     result.min_margin_m = std::min(result.min_margin_m, s.support.margin_m);
     sum += s.support.margin_m;
     if (options.record) result.track.push_back(s);
+    result.progress_m = s.path.arclength_m - start.next.path.arclength_m;
+    if (model.reached_goal(s)) {
+      ++result.steps;
+      result.end = WalkEnd::kGoal;
+      break;
+    }
   }
   result.mean_margin_m = sum / (result.steps + 1);
   return result;

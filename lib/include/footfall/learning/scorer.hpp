@@ -39,7 +39,13 @@ PolicyTarget policy_target_from_string(std::string_view name);
 /// The TD(0)-learned value. Holds a reference: the value must outlive it.
 class LearnedScorer final : public Scorer {
  public:
-  LearnedScorer(const ValueFunction& value, double gamma, PolicyTarget target);
+  /// With the afterstate target a stable afterstate's value is floored at
+  /// `value_floor` (the fall reward by default): a linear value that
+  /// extrapolates below what falling at once would cost must not make a
+  /// known fall look better than a stable step. The value-only target (the
+  /// report's argmax V(s')) is left as it is.
+  LearnedScorer(const ValueFunction& value, double gamma, PolicyTarget target,
+                double value_floor = RewardOptions{}.fall_reward);
 
  protected:
   double do_score(const State& from, const Transition& t) const override;
@@ -49,6 +55,7 @@ class LearnedScorer final : public Scorer {
   const ValueFunction& value_;
   double gamma_;
   PolicyTarget target_;
+  double value_floor_;
 };
 
 /// W = 0: the immediate reward only (no learning).

@@ -36,6 +36,9 @@ struct StepModelConfig {
   /// max_step_height_m are masked. Shared and immutable: many models and
   /// threads may read one map.
   std::shared_ptr<const FootholdMap> terrain{};
+  /// A walk is at its goal when the COM's arclength along the path is within
+  /// this of the path's end [m].
+  double goal_tolerance_m{0.05};
 };
 
 /// How one action ended.
@@ -78,6 +81,11 @@ class StepModel {
   /// Takes action `a` from `s` and writes the result into `out` (no
   /// allocation, except inside NLopt for a full `refine` step).
   StepOutcome step(const State& s, int a, Transition& out, StepPass pass = StepPass::kFull) const;
+
+  /// True when `s`'s COM has come to the end of the path (see goal_tolerance_m).
+  bool reached_goal(const State& s) const {
+    return s.path.arclength_m >= path_.length_m() - config_.goal_tolerance_m;
+  }
 
   const StepModelConfig& config() const { return config_; }
   const ReferencePath& path() const { return path_; }

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Evaluates a scorer greedily: walk until a fall, Stuck or the step cap.
+/// Evaluates a scorer greedily: walk until a fall, Stuck, the goal or the step cap.
 
 #include <cstdint>
 #include <string_view>
@@ -15,6 +15,7 @@ enum class WalkEnd : std::uint8_t {
   kStepCap,  ///< "cap": walked the whole budget
   kFall,     ///< "fall": the next state's margin went below −ε
   kStuck,    ///< "stuck": no feasible action
+  kGoal,     ///< "goal": the COM came to the end of the path
 };
 std::string_view to_string(WalkEnd end);
 
@@ -29,6 +30,7 @@ struct WalkResult {
   WalkEnd end{WalkEnd::kStepCap};
   double min_margin_m{0.0};  ///< over the stable states, the start included
   double mean_margin_m{0.0};
+  double progress_m{0.0};    ///< arclength gained along the path, start to last stable state
   int com_fallbacks{0};      ///< steps where the COM rule's target was out of reach
   std::vector<State> track;  ///< with `record`: the start and every stable state
 };

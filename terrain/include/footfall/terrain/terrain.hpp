@@ -8,6 +8,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "footfall/model/foothold_map.hpp"
 #include "footfall/terrain/octree_file.hpp"
@@ -58,6 +59,11 @@ class Terrain {
   /// nothing where a height is NaN. @throws Error for an invalid grid or one
   /// over options.max_bytes.
   static Terrain from_heights(const HeightGrid& heights, const BuildOptions& options = {});
+  /// Several surfaces in one octree (a floor and a table over it): each grid
+  /// voxelised as from_heights does. @throws Error when the grids' cell sizes
+  /// differ, or as from_heights.
+  static Terrain from_layers(const std::vector<HeightGrid>& layers,
+                             const BuildOptions& options = {});
 
   /// Writes .bt (occupancy) or .ot (full) by the extension, through a
   /// temporary file and a rename. @throws Error naming the path.

@@ -1,0 +1,150 @@
+// The step transition on a foothold map: heights from the map, masking of
+// invalid cells and over-high steps, the body following the feet.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "footfall/learning/feature_scaling.hpp"
+#include "footfall/learning/features.hpp"
+#include "footfall/learning/step_model.hpp"
+#include "test_support.hpp"
+
+namespace footfall {
+namespace {
+
+using footfall::testing::expect_error;
+
+/// A 3 m × 1 m map, flat at z = 0 up to x = `step_x`, then at `rise`.
+std::shared_ptr<FootholdMap> step_map(double step_x, float rise, double gap_x = -1.0) {
+  HeightGrid g;
+  g.geometry.origin_W = {0.0, -0.5};
+  g.geometry.cell_m = 0.02;
+  g.geometry.nx = 150;
+  g.geometry.ny = 50;
+  g.height_m.assign(g.geometry.cell_count(), 0.0F);
+  for (int j = 0; j < g.geometry.ny; ++j) {
+    for (int i = 0; i < g.geometry.nx; ++i) {
+      const double x = g.geometry.centre_W(i, j).x();
+      if (x >= step_x) g.at(i, j) = rise;
+      if (gap_x > 0.0 && x >= gap_x && x < gap_x + 0.5) g.at(i, j) = std::nanf("");
+    }
+  }
+  return std::make_shared<FootholdMap>(FootholdMap::from_heights(g));
+}
+
+StepModel terrain_model(std::shared_ptr<FootholdMap> map) {
+  StepModelConfig c;
+  c.terrain = std::move(map);
+  return StepModel(c, ReferencePath({{0.5, 0.0}, {2.6, 0.0}}));
+}
+
+TEST(StepModelTerrain, FeetTakeTheirHeightFromTheMap) {
+  const StepModel model = terrain_model(step_map(0.5, 0.04F));  // hind feet low, front feet high
+  const Transition start = model.start();
+  ASSERT_EQ(start.outcome, StepOutcome::kStable);
+  const Stance& st = start.next.stance;
+  EXPECT_FLOAT_EQ(st.foot(Leg::kLH).z(), 0.0F);
+  EXPECT_FLOAT_EQ(st.foot(Leg::kLF).z(), 0.04F);
+  // The body follows the feet: 2 cm above-average height, nose up (negative pitch).
+  EXPECT_NEAR(st.body.p_WB.z(), 0.02 + model.config().robot.nominal_height_m, 1e-6);
+  EXPECT_LT(st.body.pitch_rad, -0.05);
+  EXPECT_NEAR(st.body.roll_rad, 0.0, 1e-9);
+}
+
+TEST(StepModelTerrain, EveryFeasibleStepLandsOnAValidCell) {
+  const auto map = step_map(0.9, 0.05F, 1.3);
+  const StepModel model = terrain_model(map);
+  State s = model.start().next;
+  Transition t;
+  int feasible = 0, masked = 0;
+  for (int k = 0; k < 30; ++k) {
+    int chosen = -1;
+    for (int a = 0; a < model.action_count(); ++a) {
+      if (model.step(s, a, t) == StepOutcome::kInfeasible) {
+        ++masked;
+        continue;
+      }
+      ++feasible;
+      const Leg leg = s.stance.next_leg;
+      const Eigen::Vector3d f = t.next.stance.foot(leg);
+      const FootholdCell* c = map->at(f.x(), f.y());
+      ASSERT_NE(c, nullptr);
+      EXPECT_TRUE(c->valid());
+      EXPECT_FLOAT_EQ(static_cast<float>(f.z()), c->height_m);
+      EXPECT_LE(std::abs(t.next.step_dz_m), model.config().robot.max_step_height_m);
+      EXPECT_FLOAT_EQ(t.next.ground[index(leg)].edge_distance_m, c->edge_distance_m);
+      if (t.outcome == StepOutcome::kStable) chosen = a;  // the last stable action: the longest
+    }
+    if (chosen < 0) break;
+    ASSERT_EQ(model.step(s, chosen, t), StepOutcome::kStable);
+    s = t.next;
+  }
+  EXPECT_GT(feasible, 0);
+  EXPECT_GT(masked, 0);  // the step edge and the gap mask some targets
+}
+
+TEST(StepModelTerrain, StepsHigherThanTheRobotCanTakeAreMasked) {
+  const RobotModel robot;
+  // A wall of twice the largest step, just ahead of the front feet.
+  const StepModel model = terrain_model(step_map(0.78, 2.0F * robot.max_step_height_m));
+  const State s = model.start().next;
+  Transition t;
+  for (int a = 0; a < model.action_count(); ++a) {
+    if (model.step(s, a, t) == StepOutcome::kInfeasible) continue;
+    EXPECT_LT(t.next.stance.foot(s.stance.next_leg).z(), 0.01);
+  }
+  // The same map with a small step is climbable.
+  const StepModel low = terrain_model(step_map(0.78, 0.5F * robot.max_step_height_m));
+  State f = low.start().next;
+  bool climbed = false;
+  for (int k = 0; k < 8 && !climbed; ++k) {
+    int best = -1;
+    for (int a = 0; a < low.action_count(); ++a)
+      if (low.step(f, a, t) == StepOutcome::kStable) best = a;
+    ASSERT_GE(best, 0);
+    low.step(f, best, t);
+    f = t.next;
+    for (Leg leg : kLegs) climbed = climbed || f.stance.foot(leg).z() > 0.01;
+  }
+  EXPECT_TRUE(climbed);
+}
+
+TEST(StepModelTerrain, AStartOnInvalidGroundIsAnError) {
+  const StepModel model = terrain_model(step_map(0.3, 0.04F, 0.2));  // a gap under the hind feet
+  expect_error([&] { (void)model.start(); }, {"start pose", "no valid foothold", "no_support"});
+  expect_error([&] { (void)model.start({-5.0, 0.0}, 0.0); }, {"off the terrain"});
+}
+
+TEST(StepModelTerrain, Terrain39HasTheGroundUnderTheFeet) {
+  const StepModel model = terrain_model(step_map(0.9, 0.05F));
+  const State s = model.start().next;
+  FeatureVector phi;
+  compute_features(FeatureSet::kTerrain39, s, phi);
+  ASSERT_EQ(phi.size(), 39);
+  EXPECT_EQ(feature_name(FeatureSet::kTerrain39, 23), "bias");
+  EXPECT_EQ(phi[23], 1.0);
+  EXPECT_EQ(feature_name(FeatureSet::kTerrain39, 24), "margin");
+  EXPECT_DOUBLE_EQ(phi[24], s.support.margin_m);
+  EXPECT_EQ(feature_name(FeatureSet::kTerrain39, 25), "reach_slack");
+  EXPECT_GT(phi[25], 0.0);
+  EXPECT_LT(phi[25], 1.0);
+  EXPECT_EQ(feature_name(FeatureSet::kTerrain39, 26), "slope_LF");
+  EXPECT_EQ(feature_name(FeatureSet::kTerrain39, 28), "edge_distance_LF");
+  EXPECT_EQ(feature_name(FeatureSet::kTerrain39, 37), "edge_distance_RH");
+  EXPECT_EQ(feature_name(FeatureSet::kTerrain39, 38), "step_dz");
+  for (int i = 0; i < 4; ++i) EXPECT_LE(phi[28 + 3 * i], kEdgeFeatureCap_m);
+  // The first 23 are seed23's.
+  FeatureVector seed;
+  compute_features(FeatureSet::kSeed23, s, seed);
+  EXPECT_EQ(phi.head(23), seed);
+  // Scaling: the bias is neither centred nor scaled.
+  const FeatureScaling sc = make_scaling(Scaling::kScaled, FeatureSet::kTerrain39, RobotModel{});
+  EXPECT_EQ(sc.centre[23], 0.0);
+  EXPECT_EQ(sc.scale[23], 1.0);
+}
+
+}  // namespace
+}  // namespace footfall
