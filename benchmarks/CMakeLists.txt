@@ -3,6 +3,8 @@ find_package(benchmark REQUIRED)
 
 add_executable(footfall_microbench
   core_benchmarks.cpp
+  terrain_benchmarks.cpp
 )
-target_link_libraries(footfall_microbench PRIVATE footfall::core benchmark::benchmark_main
+target_link_libraries(footfall_microbench PRIVATE footfall::core footfall::terrain
+                      benchmark::benchmark_main
                       footfall_warnings)

@@ -1,0 +1,202 @@
+"""End-to-end tests of `footfall terrain` and of train/walk on terrain."""
+
+import json
+import os
+import struct
+import subprocess
+import zlib
+
+import pytest
+
+CLI = os.environ.get("FOOTFALL_CLI", "footfall")
+DATA = os.environ.get("FOOTFALL_DATA_DIR", "data")
+KINDS = ["flat", "slope", "rough", "stairs_up", "stairs_down", "stepping_stones", "gaps",
+         "blocks", "pyramid"]
+
+
+def run(*args):
+    return subprocess.run([CLI, *map(str, args)], capture_output=True, text=True, timeout=600)
+
+
+def expect_bad_input(result, *needles):
+    assert result.returncode == 2, (result.returncode, result.stdout, result.stderr)
+    assert result.stderr.startswith("footfall: error: "), result.stderr
+    for needle in needles:
+        assert needle in result.stderr, (needle, result.stderr)
+
+
+def png_size(path):
+    """Width and height of a PNG, after checking its signature and chunk CRCs."""
+    data = open(path, "rb").read()
+    assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    pos, chunks = 8, []
+    while pos < len(data):
+        (n,) = struct.unpack(">I", data[pos:pos + 4])
+        kind, body = data[pos + 4:pos + 8], data[pos + 8:pos + 8 + n]
+        (crc,) = struct.unpack(">I", data[pos + 8 + n:pos + 12 + n])
+        assert zlib.crc32(kind + body) == crc, kind
+        chunks.append((kind, body))
+        pos += 12 + n
+    assert chunks[0][0] == b"IHDR" and chunks[-1][0] == b"IEND"
+    w, h = struct.unpack(">II", chunks[0][1][:8])
+    raw = zlib.decompress(b"".join(b for k, b in chunks if k == b"IDAT"))
+    assert len(raw) == h * (1 + 3 * w)
+    return w, h
+
+
+@pytest.mark.parametrize("kind", KINDS)
+def test_gen_info_and_picture_for_every_kind(kind, tmp_path):
+    out, png = tmp_path / f"{kind}.bt", tmp_path / f"{kind}.png"
+    r = run("terrain", "gen", "--kind", kind, "--difficulty", "0.3", "--seed", "2", "--out", out,
+            "--png", png)
+    assert r.returncode == 0, r.stderr
+    assert r.stderr == ""  # OctoMap's chatter is kept off the terminal
+    w, h = png_size(png)
+    assert (w, h) == (900, 300)
+    info = json.loads(run("terrain", "info", out, "--json").stdout)
+    assert info["resolution"] == pytest.approx(0.02)
+    assert info["grid"] == [300, 100]
+    assert info["bytes_per_cell"] <= 32
+    assert 0.3 < info["valid_fraction"] <= 1.0
+    assert info["leaf_count"] > 0
+
+
+def test_same_seed_same_file_and_another_seed_differs(tmp_path):
+    files = []
+    for name, seed in (("a", 5), ("b", 5), ("c", 6)):
+        path = tmp_path / f"{name}.bt"
+        assert run("terrain", "gen", "--kind", "blocks", "--seed", seed, "--out", path).returncode == 0
+        files.append(path.read_bytes())
+    assert files[0] == files[1]
+    assert files[0] != files[2]
+
+
+def test_import_heightmaps_and_ihmc(tmp_path):
+    pgm = tmp_path / "h.pgm"
+    pgm.write_bytes(b"P5\n4 3\n255\n" + bytes([0, 64, 128, 255] * 3))
+    out = tmp_path / "h.bt"
+    r = run("terrain", "import", "--heightmap", pgm, "--cell", "0.05", "--z-scale", "0.2",
+            "--origin", "1,2", "--out", out)
+    assert r.returncode == 0, r.stderr
+    info = json.loads(run("terrain", "info", out, "--json").stdout)
+    assert info["grid"] == [4, 3]
+    assert info["height_range"][1] == pytest.approx(0.2, abs=0.05)
+    csv = tmp_path / "h.csv"
+    csv.write_text("0,0.01,0.02\n0,,0.02\n")
+    assert run("terrain", "import", "--heightmap", csv, "--cell", "0.1", "--out", out).returncode == 0
+    ihmc = os.path.join(DATA, "terrains", "ihmc", "stairs_2.json")
+    r = run("terrain", "import", "--ihmc", ihmc, "--out", out, "--png", tmp_path / "s.png")
+    assert r.returncode == 0, r.stderr
+    info = json.loads(run("terrain", "info", out, "--json").stdout)
+    assert info["grid"] == [167, 167]
+    assert info["height_range"][1] > 0.8  # the top of the stairs
+
+
+def test_sample_writes_cells_heights_and_picture(tmp_path):
+    t = tmp_path / "t.bt"
+    run("terrain", "gen", "--kind", "gaps", "--out", t)
+    cells = tmp_path / "cells.csv"
+    r = run("terrain", "sample", t, "--out", cells)
+    assert r.returncode == 0, r.stderr
+    lines = cells.read_text().splitlines()
+    assert lines[0].startswith("x,y,height,normal_x")
+    assert len(lines) == 1 + 300 * 100
+    assert any(line.endswith(",no_support") for line in lines[1:])
+    assert run("terrain", "sample", t, "--out", tmp_path / "h.pgm").returncode == 0
+    assert (tmp_path / "h.pgm").read_bytes().startswith(b"P5\n300 100\n65535\n")
+    assert run("terrain", "sample", t, "--out", tmp_path / "p.png").returncode == 0
+    png_size(tmp_path / "p.png")
+
+
+def test_real_scan_info(tmp_path):
+    scan = os.path.join(DATA, "terrains", "scans", "geb079.bt")
+    r = run("terrain", "info", scan, "--max-surface-z", "1.0", "--json")
+    assert r.returncode == 0, r.stderr
+    info = json.loads(r.stdout)
+    assert info["resolution"] == pytest.approx(0.08)
+    assert info["valid_fraction"] > 0.1
+    assert info["height_range"][1] <= 1.0
+
+
+def test_bad_terrain_files_exit_2_and_write_nothing(tmp_path):
+    good = open(os.path.join(DATA, "terrains", "scans", "geb079.bt"), "rb").read()
+    cases = {
+        "empty.bt": b"",
+        "half.bt": good[: len(good) // 2],
+        "magic.bt": b"# not an octree\n" + good[40:],
+        "junk.ot": b"\x00\x01 garbage",
+    }
+    for name, data in cases.items():
+        path = tmp_path / name
+        path.write_bytes(data)
+        expect_bad_input(run("terrain", "info", path), name)
+        out = tmp_path / (name + ".csv")
+        expect_bad_input(run("terrain", "sample", path, "--out", out), name)
+        assert not out.exists()
+    expect_bad_input(run("terrain", "info", tmp_path / "missing.bt"), "no such file")
+    expect_bad_input(run("terrain", "info"), "needs a terrain FILE")
+
+
+def test_bad_heightmaps_exit_2_and_write_nothing(tmp_path):
+    out = tmp_path / "out.bt"
+    short = tmp_path / "short.pgm"
+    short.write_bytes(b"P5\n10 10\n255\n" + bytes(20))
+    expect_bad_input(run("terrain", "import", "--heightmap", short, "--cell", "0.02", "--out", out),
+                     "short.pgm", "need 100 bytes")
+    nan = tmp_path / "nan.csv"
+    nan.write_text("0,0\nnan,0\n")
+    expect_bad_input(run("terrain", "import", "--heightmap", nan, "--cell", "0.02", "--out", out),
+                     "nan.csv", "line 2, column 1")
+    ragged = tmp_path / "ragged.csv"
+    ragged.write_text("0,0\n0\n")
+    expect_bad_input(run("terrain", "import", "--heightmap", ragged, "--cell", "0.02", "--out", out),
+                     "ragged.csv", "columns")
+    ok = tmp_path / "ok.csv"
+    ok.write_text("0,0\n0,0\n")
+    for cell in ("0", "-0.02", "nan"):
+        r = run("terrain", "import", "--heightmap", ok, "--cell", cell, "--out", out)
+        assert r.returncode == 2, r.stderr
+        assert "cell" in r.stderr
+    expect_bad_input(run("terrain", "import", "--heightmap", ok, "--out", out), "--cell")
+    expect_bad_input(run("terrain", "import", "--heightmap", ok, "--cell", "0.1", "--out",
+                         tmp_path / "x.png"), ".bt or .ot")
+    bad_ihmc = tmp_path / "bad.json"
+    bad_ihmc.write_text('{"m": {"xy_resolution": 0.03}}')
+    expect_bad_input(run("terrain", "import", "--ihmc", bad_ihmc, "--out", out), "bad.json")
+    assert not out.exists()
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(
+        ["short.pgm", "nan.csv", "ragged.csv", "ok.csv", "bad.json"])
+
+
+def test_bad_generator_options():
+    expect_bad_input(run("terrain", "gen", "--kind", "lava", "--out", "x.bt"), "lava", "pyramid")
+    expect_bad_input(run("terrain", "gen", "--difficulty", "2", "--out", "x.bt"), "--difficulty")
+    expect_bad_input(run("terrain", "gen", "--kind", "flat"), "--out")
+    expect_bad_input(run("terrain", "frobnicate"), "unknown terrain command")
+
+
+def test_train_and_walk_on_terrain(tmp_path):
+    t = tmp_path / "stairs.bt"
+    assert run("terrain", "gen", "--kind", "stairs_up", "--difficulty", "0.3", "--out", t).returncode == 0
+    w = tmp_path / "w.json"
+    r = run("train", "--preset", "terrain", "--terrain", t, "--trajectories", "10",
+            "--step-cap", "100", "--quiet", "--out", w)
+    assert r.returncode == 0, r.stderr
+    weights = json.loads(w.read_text())
+    assert weights["feature_set"] == "terrain39"
+    assert len(weights["weights"]) == 39
+    j = tmp_path / "walk.json"
+    r = run("walk", "--weights", w, "--terrain", t, "--steps", "60", "--json", j)
+    assert r.returncode == 0, r.stderr
+    walk = json.loads(j.read_text())
+    assert walk["end"] in ("cap", "fall", "stuck", "goal")
+    assert walk["steps"] >= 1 and walk["steps"] <= 60
+    r = run("walk", "--scorer", "hand", "--terrain", t, "--json", j)
+    walk = json.loads(j.read_text())
+    assert walk["end"] == "goal" and walk["falls"] == 0
+    # The default goal: 0.4 m before the far edge of the 6 m terrain.
+    assert walk["progress"] == pytest.approx(6.0 - 0.8, abs=0.1)
+    expect_bad_input(run("walk", "--scorer", "hand", "--start", "1,0,0"), "needs --terrain")
+    expect_bad_input(run("walk", "--scorer", "hand", "--terrain", t, "--start", "-3,0,0"),
+                     "start pose", "off the terrain")
+    expect_bad_input(run("walk", "--scorer", "hand", "--terrain", t, "--goal", "1"), "--goal")
