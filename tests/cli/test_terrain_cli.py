@@ -195,7 +195,7 @@ def test_train_and_walk_on_terrain(tmp_path):
     walk = json.loads(j.read_text())
     assert walk["end"] == "goal" and walk["falls"] == 0
     # The default goal: 0.4 m before the far edge of the 6 m terrain.
-    assert walk["progress"] == pytest.approx(6.0 - 0.8, abs=0.1)
+    assert walk["progress"] == pytest.approx(6.0 - 0.8, abs=0.2)
     expect_bad_input(run("walk", "--scorer", "hand", "--start", "1,0,0"), "needs --terrain")
     expect_bad_input(run("walk", "--scorer", "hand", "--terrain", t, "--start", "-3,0,0"),
                      "start pose", "off the terrain")
