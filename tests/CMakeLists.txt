@@ -32,8 +32,14 @@ target_link_libraries(footfall_core_tests PRIVATE footfall::core footfall_test_s
                       GTest::gtest_main footfall_warnings)
 gtest_discover_tests(footfall_core_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(footfall_terrain_tests terrain/terrain_test.cpp terrain/generators_test.cpp)
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(footfall_terrain_tests
+  terrain/terrain_test.cpp
+  terrain/generators_test.cpp
+  terrain/manifest_test.cpp
+)
 target_link_libraries(footfall_terrain_tests PRIVATE footfall::terrain footfall_test_support
+                      nlohmann_json::nlohmann_json
                       GTest::gtest_main footfall_warnings)
 gtest_discover_tests(footfall_terrain_tests DISCOVERY_TIMEOUT 60)
 

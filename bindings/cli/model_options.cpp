@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "footfall/error.hpp"
+#include "footfall/terrain/heightmap.hpp"
 #include "quiet_stderr.hpp"
 
 namespace footfall::cli {
@@ -26,7 +27,8 @@ std::vector<OptionSpec> model_option_specs(const std::string& default_com) {
       {"robot", "NAME", "robot preset: small or medium", ""},
       {"grid", "NAME", "action grid: seed70 or seed70-zero", ""},
       {"com", "RULE", "COM shift rule: fixed, centroid, incentre or refine", default_com},
-      {"terrain", "FILE", "walk on this terrain (.bt or .ot) instead of flat ground", ""},
+      {"terrain", "FILE",
+       "walk on this terrain (.bt, .ot, or an IHMC height map .json) instead of flat ground", ""},
       {"start", "X,Y,YAW", "start pose on the terrain [m, m, rad]", ""},
       {"goal", "X,Y", "goal on the terrain [m]; the path runs straight from the start", ""},
   };
@@ -83,9 +85,12 @@ StepModel make_model(const Args& args, ComRule rule, const RobotModel* robot_def
       if (args.given(o)) throw Error(std::string("option '--") + o + "' needs --terrain");
     return StepModel(c, ReferencePath::straight(Eigen::Vector2d::Zero(), 0.0, kFlatPathLength_m));
   }
+  const std::string file = args.str("terrain");
   const terrain::Terrain t = [&] {
+    if (file.size() > 5 && file.compare(file.size() - 5, 5, ".json") == 0)
+      return terrain::Terrain::from_heights(terrain::read_ihmc_heightmap(file));
     const QuietStderr quiet;
-    return terrain::Terrain::load(args.str("terrain"));
+    return terrain::Terrain::load(file);
   }();
   auto map = std::make_shared<FootholdMap>(t.sample(sample_options(args, c.grid.cell_m)));
   const GridGeometry& g = map->geometry();
