@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -26,6 +27,69 @@ bool ends_with(const std::string& s, std::string_view suffix) {
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+/// Checks a full (.ot) file's structure before OctoMap reads it. OctoMap's
+/// reader recurses once per child bit and does not check the stream: a
+/// truncated or garbled file makes it read uninitialised child bits and
+/// recurse until the stack overflows (found by the ASan run). Here the node
+/// stream is walked without recursion: every node is a 4-byte log-odds value
+/// and a child-bit byte, no deeper than the tree's 16 levels, and the count
+/// must match the header's `size`.
+void check_full_octree(const std::string& path, const std::string& bytes) {
+  const auto bad = [&](const std::string& what) {
+    throw Error("octree file '" + path + "': " + what);
+  };
+  std::size_t pos = 0;
+  const auto next_line = [&]() -> std::string_view {
+    const std::size_t end = bytes.find('\n', pos);
+    if (end == std::string::npos) bad("not a readable octree (.ot): the header has no 'data' line");
+    std::string_view line(bytes.data() + pos, end - pos);
+    pos = end + 1;
+    return line;
+  };
+  if (next_line().rfind("# Octomap OcTree file", 0) != 0)
+    bad("not a readable octree (.ot): wrong first line");
+  std::string id;
+  long long size = -1;
+  for (std::string_view line = next_line(); line != "data"; line = next_line()) {
+    if (line.rfind("id ", 0) == 0) id = std::string(line.substr(3));
+    if (line.rfind("size ", 0) == 0) {
+      const std::string v(line.substr(5));
+      char* end = nullptr;
+      size = std::strtoll(v.c_str(), &end, 10);
+      if (end == v.c_str() || *end != '\0' || size < 0)
+        bad("not a readable octree (.ot): bad size");
+    }
+  }
+  if (id != "OcTree")
+    bad("holds a " + (id.empty() ? std::string("tree without an id") : id) +
+        ", not an occupancy OcTree");
+  constexpr int kMaxDepth = 16;  // OcTree's tree_depth
+  constexpr std::size_t kNodeBytes = sizeof(float) + 1;
+  std::vector<std::pair<int, unsigned>> stack;  // (depth, child bits still to visit)
+  long long nodes = 0;
+  int depth = 0;
+  while (true) {
+    if (bytes.size() - pos < kNodeBytes)
+      bad("truncated or damaged octree data (.ot): the node stream ends early");
+    const auto bits = static_cast<unsigned char>(bytes[pos + sizeof(float)]);
+    pos += kNodeBytes;
+    if (++nodes > size) bad("truncated or damaged octree data (.ot): more nodes than 'size'");
+    if (bits != 0) {
+      if (depth >= kMaxDepth) bad("truncated or damaged octree data (.ot): a leaf with children");
+      stack.emplace_back(depth, bits);
+    }
+    // The next node is the first child still to visit, depth-first.
+    while (!stack.empty() && stack.back().second == 0) stack.pop_back();
+    if (stack.empty()) break;
+    unsigned& rest = stack.back().second;
+    rest &= rest - 1;  // that child is visited next
+    depth = stack.back().first + 1;
+  }
+  if (nodes != size)
+    bad("truncated or damaged octree data (.ot): " + std::to_string(nodes) +
+        " nodes, the header says " + std::to_string(size));
+}
+
 std::unique_ptr<octomap::OcTree> read_tree(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
@@ -42,17 +106,15 @@ std::unique_ptr<octomap::OcTree> read_tree(const std::string& path) {
                   "': not a readable binary octree (.bt): bad header, "
                   "truncated or damaged data");
   } else if (ends_with(path, ".ot")) {
-    std::ifstream in(path, std::ios::binary);
+    const std::string bytes = io::read_file(path, "octree file");
+    check_full_octree(path, bytes);
+    std::istringstream in(bytes, std::ios::binary);
     std::unique_ptr<octomap::AbstractOcTree> abstract(octomap::AbstractOcTree::read(in));
     if (!abstract) throw Error("octree file '" + path + "': not a readable octree (.ot)");
     auto* occupancy = dynamic_cast<octomap::OcTree*>(abstract.get());
     if (occupancy == nullptr)
       throw Error("octree file '" + path + "': holds a " + abstract->getTreeType() +
                   ", not an occupancy OcTree");
-    // AbstractOcTree::read returns a partly filled tree for a truncated .ot
-    // without saying so; the stream's failure bit does say it.
-    if (in.fail())
-      throw Error("octree file '" + path + "': truncated or damaged octree data (.ot)");
     abstract.release();
     tree.reset(occupancy);
   } else {

@@ -56,7 +56,8 @@ TEST(Manifest, EveryEntryLoadsAndNamesItsSource) {
 }
 
 TEST(Manifest, SmallRobotStartsAreStandable) {
-  for (const auto& e : manifest().at("terrains")) {
+  const nlohmann::json m = manifest();  // not a temporary: the loop refers into it
+  for (const auto& e : m.at("terrains")) {
     if (e.at("robot") != "small") continue;
     SCOPED_TRACE(e.at("name").get<std::string>());
     SampleOptions o;

@@ -164,7 +164,16 @@ TEST(Terrain, DamagedOctreeFilesAreRefusedWithTheirName) {
   const auto sz = big.find("size ");
   ASSERT_NE(sz, std::string::npos);
   big.replace(sz, big.find('\n', sz) - sz, "size 99999999999");
-  refused("absurd.ot", big, "");
+  refused("absurd.ot", big, "the header says 99999999999");
+  // Garbled child bits: OctoMap's own reader would recurse until the stack
+  // overflows (seen under ASan); footfall refuses the file before reading it.
+  std::string garbled = ot;
+  const auto data = garbled.find("data\n") + 5;
+  for (std::size_t k = data; k < garbled.size(); ++k) garbled[k] = '\xff';
+  refused("garbled.ot", garbled, "truncated or damaged");
+  std::string color = ot;
+  color.replace(color.find("id OcTree"), 9, "id ColorOcTree");
+  refused("color.ot", color, "holds a ColorOcTree");
 }
 
 TEST(Terrain, AnOctreeOverTheMemoryLimitIsRefused) {
