@@ -41,3 +41,37 @@ if(FOOTFALL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# ---- The installable package: find_package(footfall CONFIG REQUIRED) --------
+include(CMakePackageConfigHelpers)
+add_library(footfall_all INTERFACE)
+add_library(footfall::footfall ALIAS footfall_all)
+target_link_libraries(footfall_all INTERFACE footfall_core footfall_terrain footfall_planners)
+set_target_properties(footfall_core PROPERTIES EXPORT_NAME core)
+set_target_properties(footfall_terrain PROPERTIES EXPORT_NAME terrain)
+set_target_properties(footfall_planners PROPERTIES EXPORT_NAME planners)
+set_target_properties(footfall_all PROPERTIES EXPORT_NAME footfall)
+
+set(FOOTFALL_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/footfall)
+install(TARGETS footfall_core footfall_terrain footfall_planners footfall_all
+        EXPORT footfallTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS footfall RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+foreach(component lib terrain planners)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/${component}/include/footfall
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endforeach()
+install(EXPORT footfallTargets NAMESPACE footfall:: FILE footfallTargets.cmake
+        DESTINATION ${FOOTFALL_CMAKE_DIR})
+configure_package_config_file(cmake/footfallConfig.cmake.in
+                              ${PROJECT_BINARY_DIR}/footfallConfig.cmake
+                              INSTALL_DESTINATION ${FOOTFALL_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/footfallConfigVersion.cmake
+                                 VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/footfallConfig.cmake
+              ${PROJECT_BINARY_DIR}/footfallConfigVersion.cmake
+        DESTINATION ${FOOTFALL_CMAKE_DIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/footfall)

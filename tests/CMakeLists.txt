@@ -59,3 +59,14 @@ add_test(NAME cli_tests
 set_tests_properties(cli_tests PROPERTIES
   ENVIRONMENT "FOOTFALL_CLI=$<TARGET_FILE:footfall>;FOOTFALL_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
 add_subdirectory(readme)
+
+# The installed package, used from outside: install into a fresh prefix, then
+# build and run tests/consumer against it (find_package(footfall CONFIG)),
+# with this build's compiler flags (the sanitizer presets need them).
+add_test(NAME consumer_package
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
+                 "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
+set_tests_properties(consumer_package PROPERTIES TIMEOUT 600)
