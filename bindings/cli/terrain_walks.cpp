@@ -25,7 +25,7 @@ namespace footfall::cli {
 namespace {
 
 constexpr double kInset_m = 0.4;  // start and goal distance from the x edges
-constexpr int kMinSteps = 50;     // a walk without a fall passes at this many steps (or the goal)
+constexpr int kMinSteps = 50;     // issue 3: walk this far (or to the goal) before any fall
 
 struct Case {
   terrain::TerrainKind kind;
@@ -38,9 +38,9 @@ struct CaseResult {
   bool diverged{false};
 };
 
-bool passes(const WalkResult& w) {
-  return w.end != WalkEnd::kFall && (w.end == WalkEnd::kGoal || w.steps >= kMinSteps);
-}
+/// The issue's criterion: ≥ 50 stable steps, or the goal, before any fall
+/// or Stuck. (A walk may still fall later; the table counts those too.)
+bool passes(const WalkResult& w) { return w.end == WalkEnd::kGoal || w.steps >= kMinSteps; }
 
 CaseResult run_case(const Case& c, const TerrainWalkOptions& o) {
   terrain::GeneratorOptions g;
@@ -69,17 +69,20 @@ CaseResult run_case(const Case& c, const TerrainWalkOptions& o) {
 
 std::string cell(const std::vector<const WalkResult*>& walks) {
   int pass = 0, falls = 0, goals = 0;
-  std::vector<int> steps;
+  std::vector<int> steps, fall_steps;
   for (const WalkResult* w : walks) {
     pass += passes(*w) ? 1 : 0;
     falls += w->end == WalkEnd::kFall ? 1 : 0;
+    if (w->end == WalkEnd::kFall) fall_steps.push_back(w->steps);
     goals += w->end == WalkEnd::kGoal ? 1 : 0;
     steps.push_back(w->steps);
   }
   std::sort(steps.begin(), steps.end());
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "%d/%zu (goal %d, falls %d, median %d)", pass, walks.size(), goals,
-                falls, steps[steps.size() / 2]);
+  std::string fell;
+  for (int f : fall_steps) fell += (fell.empty() ? " after " : ", ") + std::to_string(f);
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%d/%zu (goal %d, median %d; falls %d%s)", pass, walks.size(),
+                goals, steps[steps.size() / 2], falls, fell.c_str());
   return buf;
 }
 
@@ -119,8 +122,10 @@ int run_terrain_walks(const TerrainWalkOptions& o, bool quiet, const std::string
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  std::printf("Walking on generated terrain: passes = no fall and (goal or >= %d steps)\n",
-              kMinSteps);
+  std::printf(
+      "Walking on generated terrain: passes = the goal or >= %d steps before any fall or Stuck;\n"
+      "falls counts every walk that fell, at any step (their steps before the fall)\n",
+      kMinSteps);
   std::printf(
       "(small robot, incentre rule, %d-step walks; learned = %s, alpha %g, %d trajectories)\n\n",
       o.step_cap, std::string(to_string(o.train.features)).c_str(), o.train.alpha,
