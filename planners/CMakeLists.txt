@@ -5,8 +5,11 @@
 find_package(ompl REQUIRED)
 list(GET OMPL_LIBRARIES 0 FOOTFALL_OMPL_CORE_LIBRARY)
 
+find_package(nlohmann_json 3 REQUIRED)
+
 add_library(footfall_planners SHARED
-  src/ompl_info.cpp
+  src/body_path.cpp
+  src/footstep_planner.cpp
 )
 add_library(footfall::planners ALIAS footfall_planners)
 set_target_properties(footfall_planners PROPERTIES OUTPUT_NAME footfall_planners
@@ -17,4 +20,4 @@ target_include_directories(footfall_planners PUBLIC
 target_include_directories(footfall_planners SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(footfall_planners
   PUBLIC footfall::core
-  PRIVATE ${FOOTFALL_OMPL_CORE_LIBRARY} footfall_warnings)
+  PRIVATE ${FOOTFALL_OMPL_CORE_LIBRARY} nlohmann_json::nlohmann_json footfall_warnings)

@@ -7,6 +7,7 @@ add_executable(footfall
   progress.cpp
   model_options.cpp
   report_table.cpp
+  plan_command.cpp
   terrain_command.cpp
   terrain_walks.cpp
   train_command.cpp

@@ -9,5 +9,6 @@ namespace footfall::cli {
 int train_command(std::span<char* const> argv);
 int walk_command(std::span<char* const> argv);
 int terrain_command(std::span<char* const> argv);
+int plan_command(std::span<char* const> argv);
 
 }  // namespace footfall::cli

@@ -26,6 +26,7 @@ constexpr const char* kUsage =
     "           experiment)\n"
     "  walk     walk greedily with learned weights or a baseline scorer\n"
     "  terrain  generate, import, inspect and sample terrain (OctoMap .bt/.ot)\n"
+    "  plan     plan footsteps to a goal on a terrain (OMPL body path + scorer)\n"
     "\n"
     "  footfall <command> --help   explains every option of a command\n"
     "  footfall --version          prints the versions of footfall and its libraries\n";
@@ -50,8 +51,9 @@ int run(int argc, char** argv) {
   if (command == "train") return footfall::cli::train_command(rest);
   if (command == "walk") return footfall::cli::walk_command(rest);
   if (command == "terrain") return footfall::cli::terrain_command(rest);
+  if (command == "plan") return footfall::cli::plan_command(rest);
   throw footfall::Error("unknown command '" + command +
-                        "' (expected train, walk or terrain; see --help)");
+                        "' (expected train, walk, terrain or plan; see --help)");
 }
 
 }  // namespace

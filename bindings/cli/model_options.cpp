@@ -25,7 +25,7 @@ std::vector<OptionSpec> sample_option_specs() {
 std::vector<OptionSpec> model_option_specs(const std::string& default_com) {
   std::vector<OptionSpec> specs{
       {"robot", "NAME", "robot preset: small or medium", ""},
-      {"grid", "NAME", "action grid: seed70 or seed70-zero", ""},
+      {"grid", "NAME", "action grid: seed70, seed70-zero or nav144", ""},
       {"com", "RULE", "COM shift rule: fixed, centroid, incentre or refine", default_com},
       {"terrain", "FILE",
        "walk on this terrain (.bt, .ot, or an IHMC height map .json) instead of flat ground", ""},

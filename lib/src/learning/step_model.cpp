@@ -36,6 +36,8 @@ StepModel::StepModel(StepModelConfig config, ReferencePath path)
       config_.reward.fall_reward, config_.reward.stuck_reward, config_.reward.fall_epsilon_m);
   FOOTFALL_CHECK(config_.goal_tolerance_m >= 0.0 && std::isfinite(config_.goal_tolerance_m),
                  config_.goal_tolerance_m);
+  FOOTFALL_CHECK(config_.min_side_fraction >= 0.0 && config_.min_side_fraction < 1.0,
+                 config_.min_side_fraction);
 }
 
 bool StepModel::legs_reach(const Stance& stance, const Eigen::Matrix3d& R_WB) const {
@@ -90,6 +92,14 @@ bool StepModel::shift_com(const std::array<Eigen::Vector3d, 4>& feet, Leg next_l
     }
     out.com_fell_back = true;
     if (!solve_at(from_xy + lo * (target - from_xy))) return false;
+  }
+  // Feet on their own side of the body (a turn must not cross the legs).
+  if (config_.keep_feet_on_their_side) {
+    const double min_y = config_.min_side_fraction * 0.5 * config_.robot.body_width_m;
+    for (Leg leg : kLegs) {
+      const double y = foot_B(next.stance, next.R_WB, leg).y();
+      if (is_left(leg) ? y < min_y : y > -min_y) return false;
+    }
   }
   complete_state(path_, next);
   next.reach_slack = reach_slack(config_.robot, next);

@@ -9,7 +9,7 @@
 namespace footfall {
 
 namespace {
-constexpr std::array<std::string_view, 2> kGridNames{"seed70", "seed70-zero"};
+constexpr std::array<std::string_view, 3> kGridNames{"seed70", "seed70-zero", "nav144"};
 }
 
 Eigen::Vector2d ActionGrid::offset_B(int a) const {
@@ -28,8 +28,13 @@ ActionGrid action_grid_preset(std::string_view name, double cell_m) {
   ActionGrid grid{.columns = 5, .rows = 14, .first_row = 1, .cell_m = cell_m};
   if (name == "seed70-zero") {
     grid.first_row = 0;
+  } else if (name == "nav144") {
+    // For goal-directed planning: feet may step back and further aside, so the
+    // body can turn on the spot and follow curved paths.
+    grid = ActionGrid{.columns = 9, .rows = 16, .first_row = -3, .cell_m = cell_m};
   } else if (name != "seed70") {
-    throw Error("unknown action grid '" + std::string(name) + "' (expected seed70 or seed70-zero)");
+    throw Error("unknown action grid '" + std::string(name) +
+                "' (expected seed70, seed70-zero or nav144)");
   }
   grid.validate();
   return grid;

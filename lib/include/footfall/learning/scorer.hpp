@@ -69,7 +69,7 @@ class ZeroScorer final : public Scorer {
 struct HandTunedWeights {
   double margin{10.0};    ///< per metre of stability margin of the next triangle
   double progress{2.0};   ///< per metre of COM progress along the path
-  double direction{1.0};  ///< per unit of e1 [m] + e2 [rad]
+  double direction{10.0};  ///< per unit of e1 [m] + e2 [rad]
   double stance{3.0};     ///< per metre of mean foot distance from under its hip
   double fall{-100.0};    ///< added on a fall
 };

@@ -39,6 +39,13 @@ struct StepModelConfig {
   /// A walk is at its goal when the COM's arclength along the path is within
   /// this of the path's end [m].
   double goal_tolerance_m{0.05};
+  /// Feet keep to their own side of the body: a left foot's y in the body
+  /// frame must be at least min_side_fraction of the half hip width (a right
+  /// foot's at most minus it). A turning walk crosses its legs without it.
+  /// Off by default: the report's model (and its reproduction) has no such
+  /// check; the footstep planner turns it on.
+  bool keep_feet_on_their_side{false};
+  double min_side_fraction{0.25};
 };
 
 /// How one action ended.

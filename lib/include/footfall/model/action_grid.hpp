@@ -39,8 +39,10 @@ struct ActionGrid {
 /// Largest grid footfall accepts (columns · rows), so step-loop buffers are fixed.
 inline constexpr int kMaxActions = 256;
 
-/// A grid by name with the given cell: "seed70" (5 × 14, first row 1) or
-/// "seed70-zero" (5 × 14, first row 0: the foot may stay where it is).
+/// A grid by name with the given cell: "seed70" (5 × 14, first row 1),
+/// "seed70-zero" (5 × 14, first row 0: the foot may stay where it is) or
+/// "nav144" (9 × 16, first row −3: back 3 cells to forward 12, ±4 cells
+/// aside; for turning and goal-directed plans).
 /// @throws Error for an unknown name.
 ActionGrid action_grid_preset(std::string_view name, double cell_m);
 std::span<const std::string_view> action_grid_names();

@@ -14,6 +14,9 @@ enum class Leg : std::uint8_t { kLF = 0, kRF = 1, kLH = 2, kRH = 3 };
 
 inline constexpr std::array<Leg, 4> kLegs{Leg::kLF, Leg::kRF, Leg::kLH, Leg::kRH};
 
+/// True for the left legs (LF, LH).
+constexpr bool is_left(Leg leg) { return leg == Leg::kLF || leg == Leg::kLH; }
+
 /// Index 0..3 for arrays of per-leg values.
 constexpr int index(Leg leg) { return static_cast<int>(leg); }
 

@@ -1,0 +1,104 @@
+// footfall plan: footsteps from a start pose to a goal on a terrain.
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "commands.hpp"
+#include "footfall/error.hpp"
+#include "footfall/learning/weights_io.hpp"
+#include "footfall/planners/footstep_planner.hpp"
+#include "footfall/terrain/heightmap.hpp"
+#include "footfall/terrain/terrain.hpp"
+#include "model_options.hpp"
+#include "quiet_stderr.hpp"
+
+namespace footfall::cli {
+
+namespace {
+
+Args plan_args() {
+  std::vector<OptionSpec> specs{
+      {"terrain", "FILE", "the terrain (.bt, .ot, or an IHMC height map .json)", ""},
+      {"start", "X,Y,YAW", "start pose [m, m, rad]", ""},
+      {"goal", "X,Y", "goal position [m]", ""},
+      {"tolerance", "M", "goal tolerance: the COM within this of the goal [m]", "0.15"},
+      {"scorer", "NAME", "learned (needs --weights), hand, zero or random", "hand"},
+      {"weights", "FILE", "learned weights (from footfall train --out)", ""},
+      {"robot", "NAME", "robot preset: small or medium", "small"},
+      {"com", "RULE", "COM shift rule: fixed, centroid, incentre or refine", "incentre"},
+      {"grid", "NAME", "action grid: nav144 (turns), seed70 or seed70-zero", "nav144"},
+      {"steps", "N", "step budget", "2000"},
+      {"time", "S", "time budget [s]", "10"},
+      {"seed", "S", "seed of the body path and tie-breaks", "1"},
+      {"out", "FILE", "write the plan here (JSON)", ""},
+      {"png", "FILE", "draw the plan over the terrain here (PNG)", ""},
+  };
+  for (auto& s : sample_option_specs()) specs.push_back(s);
+  return Args("footfall plan --terrain F --start X,Y,YAW --goal X,Y [options] --out plan.json",
+              "Plans footsteps to a goal: an OMPL body path, then the step loop with a scorer.",
+              std::move(specs));
+}
+
+}  // namespace
+
+int plan_command(std::span<char* const> argv) {
+  Args a = plan_args();
+  a.parse(argv);
+  if (a.help_requested()) {
+    std::cout << a.help();
+    return 0;
+  }
+  for (const char* o : {"terrain", "start", "goal"})
+    if (!a.given(o)) throw Error(std::string("footfall plan needs --") + o);
+  planners::PlanRequest q;
+  q.robot = robot_preset(a.str("robot"));
+  q.com_rule = com_rule_from_string(a.str("com"));
+  q.grid = a.str("grid");
+  (void)action_grid_preset(q.grid, q.robot.grid_cell_m);  // an unknown name is bad input
+  const auto start = number_list(a, "start", 3);
+  const auto goal = number_list(a, "goal", 2);
+  q.start = {start[0], start[1], start[2]};
+  q.goal = {goal[0], goal[1]};
+  q.goal_tolerance_m = a.number("tolerance", 1e-3, 100.0);
+  q.max_steps = static_cast<int>(a.integer("steps", 1, 10'000'000));
+  q.max_time_s = a.number("time", 1e-3, 1e6);
+  q.seed = a.seed("seed");
+  const std::string scorer = a.str("scorer");
+  std::optional<WeightsFile> weights;
+  if (a.given("weights")) weights = load_weights(a.str("weights"));
+  if (scorer == "learned") {
+    if (!weights) throw Error("footfall plan --scorer learned needs --weights FILE");
+    q.scorer = std::make_shared<LearnedScorer>(weights->value, weights->training.gamma,
+                                               weights->training.target);
+  } else if (scorer == "hand") {
+    q.scorer = std::make_shared<HandTunedScorer>(q.robot);
+  } else if (scorer == "zero") {
+    q.scorer = std::make_shared<ZeroScorer>();
+  } else if (scorer == "random") {
+    q.scorer = std::make_shared<RandomScorer>();
+  } else {
+    throw Error("unknown scorer '" + scorer + "' (expected learned, hand, zero or random)");
+  }
+  const std::string file = a.str("terrain");
+  const terrain::Terrain t = [&] {
+    if (file.size() > 5 && file.compare(file.size() - 5, 5, ".json") == 0)
+      return terrain::Terrain::from_heights(terrain::read_ihmc_heightmap(file));
+    const QuietStderr quiet;
+    return terrain::Terrain::load(file);
+  }();
+  const auto map = std::make_shared<FootholdMap>(t.sample(sample_options(a, q.robot.grid_cell_m)));
+  q.map = map;
+  const planners::PlanResult plan = planners::FootstepPlanner().plan(q);
+  std::printf("%s: %s, %d steps, %.2f m to the goal, body path %.2f m, %.3f s (%s)\n",
+              std::string(to_string(plan.status)).c_str(), scorer.c_str(), plan.steps,
+              plan.distance_to_goal_m, plan.path_length_m, plan.timings.total_s,
+              plan.message.c_str());
+  if (a.given("out")) planners::save_plan(a.str("out"), plan, q);
+  if (a.given("png")) planners::draw_plan(*map, plan).write_png(a.str("png"));
+  return 0;
+}
+
+}  // namespace footfall::cli

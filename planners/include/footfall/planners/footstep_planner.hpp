@@ -1,0 +1,153 @@
+#pragma once
+/// @file
+/// Goal-directed footstep planning: a coarse body path from OMPL over a
+/// traversability grid, then the greedy step loop following it with a scorer.
+/// Public headers expose Eigen and footfall types only; OMPL stays in the .cpp.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "footfall/io/image.hpp"
+#include "footfall/learning/scorer.hpp"
+#include "footfall/learning/step_model.hpp"
+#include "footfall/model/foothold_map.hpp"
+
+namespace footfall::planners {
+
+/// Where the body can go: a coarse grid over the foothold map.
+struct TraversabilityOptions {
+  double cell_m{0.1};               ///< coarse cell
+  double footprint_radius_m{0.0};   ///< disc checked around a body position; 0 = from the robot
+  double min_valid_fraction{0.55};  ///< of the footholds inside the disc
+  double slope_weight{2.0};         ///< cost per radian of mean slope
+  double roughness_weight{100.0};   ///< cost per metre of mean roughness
+};
+
+/// A coarse grid of body positions: traversable or not, and a cost ≥ 1.
+class TraversabilityGrid {
+ public:
+  TraversabilityGrid() = default;
+  static TraversabilityGrid from_footholds(const FootholdMap& map, const RobotModel& robot,
+                                           const TraversabilityOptions& options = {});
+  bool traversable(const Eigen::Vector2d& p_W) const;
+  double cost(const Eigen::Vector2d& p_W) const;  ///< +∞ where not traversable
+  const GridGeometry& geometry() const { return geometry_; }
+  double valid_fraction(const Eigen::Vector2d& p_W) const;
+
+ private:
+  GridGeometry geometry_{};
+  std::vector<float> fraction_, cost_;
+};
+
+/// How the body path is found.
+struct BodyPathOptions {
+  TraversabilityOptions traversability{};
+  int max_iterations{20000};  ///< RRT-Connect iterations (deterministic budget)
+  double max_time_s{1.0};     ///< wall-clock budget; hitting it is reported
+  double goal_clearance_m{0.0};
+};
+
+/// The outcome of a body-path query.
+struct BodyPath {
+  bool found{false};
+  std::string message;
+  std::vector<Eigen::Vector2d> points;  ///< start … goal, simplified
+  double seconds{0.0};
+  int iterations{0};
+};
+
+/// OMPL over a traversability grid in R² (the heading comes from the path's
+/// tangent): RRT-Connect with a seeded state sampler and linear nearest
+/// neighbours, so the same seed gives the same path in any thread, then a
+/// deterministic shortcut pass. Const and reentrant.
+class BodyPathPrior {
+ public:
+  explicit BodyPathPrior(BodyPathOptions options = {});
+  BodyPath plan(const TraversabilityGrid& grid, const Eigen::Vector2d& start,
+                const Eigen::Vector2d& goal, std::uint64_t seed) const;
+  const BodyPathOptions& options() const { return options_; }
+
+ private:
+  BodyPathOptions options_;
+};
+
+enum class PlanStatus : std::uint8_t {
+  kSuccess,          ///< "success": the COM is within the goal tolerance
+  kFell,             ///< "fell": the chosen step's margin went below zero
+  kStuck,            ///< "stuck": no reachable foothold
+  kNoBodyPath,       ///< "no_body_path": OMPL found no body path
+  kInvalidRequest,   ///< "invalid_request": the request is malformed
+  kBudgetExhausted,  ///< "budget_exhausted": the step or time budget ran out
+};
+std::string_view to_string(PlanStatus status);
+/// @throws Error for an unknown name.
+PlanStatus plan_status_from_string(std::string_view name);
+
+/// A foot placement in the world frame `map` (REP-103).
+struct Footstep {
+  Leg leg{Leg::kLF};
+  Eigen::Vector3d position_W{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d normal_W{Eigen::Vector3d::UnitZ()};
+  int step_index{0};
+};
+
+struct PlanRequest {
+  std::shared_ptr<const FootholdMap> map{};
+  Eigen::Vector3d start{Eigen::Vector3d::Zero()};  ///< x, y [m], yaw [rad]
+  Eigen::Vector2d goal{Eigen::Vector2d::Zero()};   ///< x, y [m]
+  double goal_tolerance_m{0.15};
+  std::shared_ptr<const Scorer> scorer{};  ///< null: the hand-tuned scorer
+  RobotModel robot{};
+  ComRule com_rule{ComRule::kIncentre};
+  std::string grid{"nav144"};  ///< action grid preset (its cell is the robot's)
+  int max_steps{2000};
+  double max_time_s{10.0};
+  std::uint64_t seed{1};
+  BodyPathOptions body_path{};
+};
+
+struct PlanTimings {
+  double traversability_s{0.0};
+  double body_path_s{0.0};
+  double footsteps_s{0.0};
+  double total_s{0.0};
+};
+
+struct PlanResult {
+  PlanStatus status{PlanStatus::kInvalidRequest};
+  std::string message;
+  std::vector<Footstep> footsteps;         ///< in order; the first four are the start stance
+  std::vector<Eigen::Vector3d> com_track;  ///< COM after the start and after each step
+  std::vector<double> margins;             ///< per COM position [m]
+  std::vector<double> scores;              ///< per step (the scorer's value)
+  std::vector<Eigen::Vector2d> body_path;  ///< the reference path followed
+  std::vector<std::array<Eigen::Vector2d, 3>> support_triangles;  ///< per COM position
+  int steps{0};
+  double distance_to_goal_m{0.0};
+  double path_length_m{0.0};
+  PlanTimings timings{};
+};
+
+/// Plans footsteps from a start pose to a goal. Const and reentrant: many
+/// threads may plan on one shared FootholdMap. Never throws for a bad
+/// request; it returns kInvalidRequest with a message.
+class FootstepPlanner {
+ public:
+  PlanResult plan(const PlanRequest& request) const;
+};
+
+/// Plan I/O: versioned JSON ("footfall.plan" v1) whose top level holds
+/// `status` and `message`. Written atomically. @throws Error naming the path.
+void save_plan(const std::string& path, const PlanResult& plan, const PlanRequest& request);
+std::string plan_to_json(const PlanResult& plan, const PlanRequest& request);
+
+/// A top view of a plan over its terrain: height colour, the body path
+/// (white), footsteps per leg (LF red, RF blue, LH orange, RH cyan), the COM
+/// track (black) and every tenth support triangle.
+io::Image draw_plan(const FootholdMap& map, const PlanResult& plan, int target_pixels = 900);
+
+}  // namespace footfall::planners

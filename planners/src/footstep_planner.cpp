@@ -1,0 +1,383 @@
+#include "footfall/planners/footstep_planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "footfall/error.hpp"
+#include "footfall/io/atomic_file.hpp"
+#include "footfall/learning/policy.hpp"
+#include "footfall/model/stance.hpp"
+#include "footfall/name_table.hpp"
+
+namespace footfall::planners {
+
+namespace {
+
+constexpr NameTable<PlanStatus, 6> kStatuses{
+    "plan status",
+    {"success", "fell", "stuck", "no_body_path", "invalid_request", "budget_exhausted"}};
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+}  // namespace
+
+std::string_view to_string(PlanStatus status) { return kStatuses.name(status); }
+PlanStatus plan_status_from_string(std::string_view name) { return kStatuses.parse(name); }
+
+// ---- traversability ----------------------------------------------------------
+
+TraversabilityGrid TraversabilityGrid::from_footholds(const FootholdMap& map,
+                                                      const RobotModel& robot,
+                                                      const TraversabilityOptions& o) {
+  FOOTFALL_CHECK(o.cell_m > 0.0 && std::isfinite(o.cell_m) && o.min_valid_fraction >= 0.0 &&
+                     o.min_valid_fraction <= 1.0 && o.footprint_radius_m >= 0.0,
+                 o.cell_m, o.min_valid_fraction, o.footprint_radius_m);
+  FOOTFALL_CHECK(!map.empty(), "empty foothold map");
+  TraversabilityGrid t;
+  const GridGeometry& fg = map.geometry();
+  t.geometry_.origin_W = fg.origin_W;
+  t.geometry_.cell_m = o.cell_m;
+  t.geometry_.nx =
+      std::max(1, static_cast<int>(std::floor((fg.max_W().x() - fg.origin_W.x()) / o.cell_m)));
+  t.geometry_.ny =
+      std::max(1, static_cast<int>(std::floor((fg.max_W().y() - fg.origin_W.y()) / o.cell_m)));
+  // The disc the feet span around the body: half the hip rectangle's diagonal.
+  const double radius = o.footprint_radius_m > 0.0
+                            ? o.footprint_radius_m
+                            : 0.5 * std::hypot(robot.body_length_m, robot.body_width_m);
+  const int r = static_cast<int>(std::ceil(radius / fg.cell_m));
+  t.fraction_.assign(t.geometry_.cell_count(), 0.0F);
+  t.cost_.assign(t.geometry_.cell_count(), std::numeric_limits<float>::infinity());
+  for (int j = 0; j < t.geometry_.ny; ++j) {
+    for (int i = 0; i < t.geometry_.nx; ++i) {
+      const Eigen::Vector2d c = t.geometry_.centre_W(i, j);
+      const int ci = static_cast<int>((c.x() - fg.origin_W.x()) / fg.cell_m);
+      const int cj = static_cast<int>((c.y() - fg.origin_W.y()) / fg.cell_m);
+      int n = 0, valid = 0;
+      double slope = 0.0, rough = 0.0;
+      // Sampled every other foothold cell: the fraction, not every cell, matters.
+      const int stride = std::max(1, r / 6);
+      for (int dj = -r; dj <= r; dj += stride) {
+        for (int di = -r; di <= r; di += stride) {
+          if ((di * di + dj * dj) * fg.cell_m * fg.cell_m > radius * radius) continue;
+          ++n;
+          const int a = ci + di, b = cj + dj;
+          if (a < 0 || b < 0 || a >= fg.nx || b >= fg.ny) continue;
+          const FootholdCell& cell = map.cell(a, b);
+          if (!cell.valid()) continue;
+          ++valid;
+          slope += cell.slope_rad;
+          rough += cell.roughness_m;
+        }
+      }
+      const std::size_t k = static_cast<std::size_t>(j) * t.geometry_.nx + i;
+      const double f = n > 0 ? static_cast<double>(valid) / n : 0.0;
+      t.fraction_[k] = static_cast<float>(f);
+      // The centre itself must be on the map with support under it.
+      const FootholdCell* centre = map.at(c.x(), c.y());
+      if (f >= o.min_valid_fraction && valid > 0 && centre != nullptr &&
+          centre->reason != FootholdReason::kNoSupport)
+        t.cost_[k] = static_cast<float>(1.0 + (1.0 - f) + o.slope_weight * slope / valid +
+                                        o.roughness_weight * rough / valid);
+    }
+  }
+  return t;
+}
+
+double TraversabilityGrid::cost(const Eigen::Vector2d& p) const {
+  const double u = (p.x() - geometry_.origin_W.x()) / geometry_.cell_m;
+  const double v = (p.y() - geometry_.origin_W.y()) / geometry_.cell_m;
+  if (!(u >= 0.0 && v >= 0.0 && u < geometry_.nx && v < geometry_.ny))
+    return std::numeric_limits<double>::infinity();
+  return cost_[static_cast<std::size_t>(static_cast<int>(v)) * geometry_.nx + static_cast<int>(u)];
+}
+
+bool TraversabilityGrid::traversable(const Eigen::Vector2d& p) const {
+  return std::isfinite(cost(p));
+}
+
+double TraversabilityGrid::valid_fraction(const Eigen::Vector2d& p) const {
+  const double u = (p.x() - geometry_.origin_W.x()) / geometry_.cell_m;
+  const double v = (p.y() - geometry_.origin_W.y()) / geometry_.cell_m;
+  if (!(u >= 0.0 && v >= 0.0 && u < geometry_.nx && v < geometry_.ny)) return 0.0;
+  return fraction_[static_cast<std::size_t>(static_cast<int>(v)) * geometry_.nx +
+                   static_cast<int>(u)];
+}
+
+// ---- the planner -------------------------------------------------------------
+
+namespace {
+
+/// A turning arc from the start pose when the goal lies well off the start
+/// heading: a crawl cannot turn on the spot easily, so the reference path
+/// first curves (radius 2.5 body lengths) until it faces the goal. Empty
+/// when no turn is needed or the arc leaves traversable ground.
+std::vector<Eigen::Vector2d> turning_arc(const TraversabilityGrid& grid,
+                                         const Eigen::Vector3d& start, const Eigen::Vector2d& goal,
+                                         double radius) {
+  const Eigen::Vector2d p0 = start.head<2>();
+  const Eigen::Vector2d to_goal = goal - p0;
+  const double bearing = std::atan2(to_goal.y(), to_goal.x());
+  const double off = wrap_angle(bearing - start.z());
+  constexpr double kTurnAbove = 0.7;  // rad (40°): smaller offsets are left to the walk
+  if (std::abs(off) < kTurnAbove || to_goal.norm() < 2.0 * radius) return {};
+  const double side = off > 0.0 ? 1.0 : -1.0;  // left or right
+  const Eigen::Vector2d centre =
+      p0 + side * radius * Eigen::Vector2d(-std::sin(start.z()), std::cos(start.z()));
+  std::vector<Eigen::Vector2d> arc{p0};
+  constexpr double kStep = 0.15;  // rad between arc points
+  for (double turned = kStep; turned < 1.5 * std::acos(-1.0); turned += kStep) {
+    const double heading = start.z() + side * turned;
+    const Eigen::Vector2d p =
+        centre + side * radius * Eigen::Vector2d(std::sin(heading), -std::cos(heading));
+    if (!grid.traversable(p)) return {};
+    arc.push_back(p);
+    const Eigen::Vector2d rest = goal - p;
+    if (std::abs(wrap_angle(std::atan2(rest.y(), rest.x()) - heading)) < kStep) break;
+  }
+  return arc.size() > 1 ? arc : std::vector<Eigen::Vector2d>{};
+}
+
+PlanResult invalid(std::string message) {
+  PlanResult r;
+  r.status = PlanStatus::kInvalidRequest;
+  r.message = std::move(message);
+  return r;
+}
+
+/// What is wrong with a request, or empty.
+std::string check_request(const PlanRequest& q) {
+  if (!q.map || q.map->empty()) return "no foothold map";
+  if (!q.start.allFinite()) return "the start pose is not finite";
+  if (!q.goal.allFinite()) return "the goal is not finite";
+  if (!(q.goal_tolerance_m > 0.0) || !std::isfinite(q.goal_tolerance_m))
+    return "the goal tolerance must be positive and finite";
+  if (q.max_steps <= 0) return "the step budget must be positive";
+  if (!(q.max_time_s > 0.0) || std::isnan(q.max_time_s)) return "the time budget must be positive";
+  const GridGeometry& g = q.map->geometry();
+  const auto on_map = [&](double x, double y) {
+    return x >= g.origin_W.x() && y >= g.origin_W.y() && x < g.max_W().x() && y < g.max_W().y();
+  };
+  if (!on_map(q.start.x(), q.start.y())) return "the start is off the map";
+  if (!on_map(q.goal.x(), q.goal.y())) return "the goal is off the map";
+  try {
+    q.robot.validate();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+Eigen::Vector3d normal_at(const FootholdMap& map, const Eigen::Vector3d& p) {
+  const FootholdCell* c = map.at(p.x(), p.y());
+  return c != nullptr ? c->normal() : Eigen::Vector3d::UnitZ();
+}
+
+void record_state(const State& s, PlanResult& r) {
+  r.com_track.push_back(s.stance.body.p_WB);
+  r.margins.push_back(s.support.margin_m);
+  std::array<Eigen::Vector2d, 3> tri{};
+  int k = 0;
+  for (Leg leg : kLegs)
+    if (leg != s.stance.next_leg && k < 3) tri[k++] = s.stance.foot(leg).head<2>();
+  r.support_triangles.push_back(tri);
+}
+
+}  // namespace
+
+PlanResult FootstepPlanner::plan(const PlanRequest& q) const {
+  const auto t0 = Clock::now();
+  if (std::string why = check_request(q); !why.empty()) return invalid(why);
+  PlanResult r;
+  try {
+    const auto t_trav = Clock::now();
+    const TraversabilityGrid grid =
+        TraversabilityGrid::from_footholds(*q.map, q.robot, q.body_path.traversability);
+    r.timings.traversability_s = since(t_trav);
+    const BodyPathPrior prior(q.body_path);
+    const Eigen::Vector2d start_xy = q.start.head<2>();
+    if (!grid.traversable(q.goal)) {
+      r.status = PlanStatus::kInvalidRequest;
+      r.message = "the goal lies in an obstacle or on ground the body cannot stand on";
+      r.timings.total_s = since(t0);
+      return r;
+    }
+    const std::vector<Eigen::Vector2d> arc =
+        turning_arc(grid, q.start, q.goal, 2.5 * q.robot.body_length_m);
+    BodyPath path = prior.plan(grid, arc.empty() ? start_xy : arc.back(), q.goal, q.seed);
+    if (path.found && !arc.empty())
+      path.points.insert(path.points.begin(), arc.begin(), arc.end() - 1);
+    r.timings.body_path_s = path.seconds;
+    if (!path.found) {
+      r.status = PlanStatus::kNoBodyPath;
+      r.message = path.message;
+      r.timings.total_s = since(t0);
+      return r;
+    }
+    r.body_path = path.points;
+    double length = 0.0;
+    for (std::size_t k = 1; k < path.points.size(); ++k)
+      length += (path.points[k] - path.points[k - 1]).norm();
+    r.path_length_m = length;
+
+    const auto t_steps = Clock::now();
+    StepModelConfig config;
+    config.robot = q.robot;
+    config.grid = action_grid_preset(q.grid, q.robot.grid_cell_m);
+    config.com_rule = q.com_rule;
+    config.terrain = q.map;
+    config.goal_tolerance_m = 0.0;
+    config.keep_feet_on_their_side = true;  // the planner turns
+    const StepModel model(config, ReferencePath(path.points));
+    const HandTunedScorer hand(q.robot);
+    const Scorer& scorer = q.scorer ? *q.scorer : hand;
+    Transition chosen, scratch;
+    Transition start;
+    try {
+      start = model.start(start_xy, q.start.z());
+    } catch (const Error& e) {
+      r.status = PlanStatus::kInvalidRequest;
+      r.message = e.what();
+      r.timings.total_s = since(t0);
+      return r;
+    }
+    State s = start.next;
+    for (Leg leg : kLegs)
+      r.footsteps.push_back({leg, s.stance.foot(leg), normal_at(*q.map, s.stance.foot(leg)), 0});
+    record_state(s, r);
+    if (start.outcome == StepOutcome::kFall) {
+      r.status = PlanStatus::kFell;
+      r.message = "the start stance is not stable";
+      r.timings.total_s = since(t0);
+      return r;
+    }
+    Rng rng(q.seed);
+    const PolicyOptions policy{};
+    r.status = PlanStatus::kBudgetExhausted;
+    r.message = "the step budget ran out";
+    while (true) {
+      if ((s.stance.body.p_WB.head<2>() - q.goal).norm() <= q.goal_tolerance_m) {
+        r.status = PlanStatus::kSuccess;
+        r.message = "reached the goal";
+        break;
+      }
+      if (r.steps >= q.max_steps) break;
+      if (since(t0) > q.max_time_s) {
+        r.message = "the time budget ran out";
+        break;
+      }
+      const Leg leg = s.stance.next_leg;
+      const Choice c = choose_action(model, s, scorer, policy, rng, chosen, scratch);
+      if (c.action < 0) {
+        r.status = PlanStatus::kStuck;
+        r.message = "no reachable foothold for " + std::string(to_string(leg)) + " at step " +
+                    std::to_string(r.steps + 1);
+        break;
+      }
+      if (chosen.outcome == StepOutcome::kFall) {
+        r.status = PlanStatus::kFell;
+        r.message = "margin below zero at step " + std::to_string(r.steps + 1);
+        break;
+      }
+      s = chosen.next;
+      ++r.steps;
+      r.scores.push_back(c.score);
+      r.footsteps.push_back(
+          {leg, s.stance.foot(leg), normal_at(*q.map, s.stance.foot(leg)), r.steps});
+      record_state(s, r);
+    }
+    r.distance_to_goal_m = (s.stance.body.p_WB.head<2>() - q.goal).norm();
+    r.timings.footsteps_s = since(t_steps);
+  } catch (const Error& e) {
+    return invalid(e.what());
+  }
+  r.timings.total_s = since(t0);
+  return r;
+}
+
+// ---- plan I/O ----------------------------------------------------------------
+
+std::string plan_to_json(const PlanResult& p, const PlanRequest& q) {
+  using nlohmann::json;
+  json steps = json::array();
+  for (const Footstep& f : p.footsteps)
+    steps.push_back({{"leg", std::string(to_string(f.leg))},
+                     {"position", {f.position_W.x(), f.position_W.y(), f.position_W.z()}},
+                     {"normal", {f.normal_W.x(), f.normal_W.y(), f.normal_W.z()}},
+                     {"step_index", f.step_index}});
+  json com = json::array(), path = json::array();
+  for (const auto& c : p.com_track) com.push_back({c.x(), c.y(), c.z()});
+  for (const auto& b : p.body_path) path.push_back({b.x(), b.y()});
+  const json j = {{"format", "footfall.plan"},
+                  {"version", 1},
+                  {"status", std::string(to_string(p.status))},
+                  {"message", p.message},
+                  {"frame_id", "map"},
+                  {"request",
+                   {{"start", {q.start.x(), q.start.y(), q.start.z()}},
+                    {"goal", {q.goal.x(), q.goal.y()}},
+                    {"goal_tolerance", q.goal_tolerance_m},
+                    {"robot", q.robot.name},
+                    {"com_rule", std::string(to_string(q.com_rule))},
+                    {"scorer", q.scorer ? std::string(q.scorer->name()) : std::string("hand")},
+                    {"seed", q.seed},
+                    {"max_steps", q.max_steps}}},
+                  {"steps", p.steps},
+                  {"distance_to_goal", p.distance_to_goal_m},
+                  {"path_length", p.path_length_m},
+                  {"footsteps", steps},
+                  {"com_track", com},
+                  {"margins", p.margins},
+                  {"scores", p.scores},
+                  {"body_path", path},
+                  {"timings",
+                   {{"traversability", p.timings.traversability_s},
+                    {"body_path", p.timings.body_path_s},
+                    {"footsteps", p.timings.footsteps_s},
+                    {"total", p.timings.total_s}}}};
+  return j.dump(1) + "\n";
+}
+
+io::Image draw_plan(const FootholdMap& map, const PlanResult& plan, int target_pixels) {
+  io::MapView view;
+  io::Image img = io::draw_foothold_map(map, target_pixels, &view);
+  const auto px = [&](const Eigen::Vector2d& p) { return view.to_pixel(p); };
+  const io::Rgb white{255, 255, 255}, black{0, 0, 0}, grey{200, 200, 200};
+  for (std::size_t k = 0; k < plan.support_triangles.size(); k += 10) {
+    const auto& t = plan.support_triangles[k];
+    for (int e = 0; e < 3; ++e) {
+      const Eigen::Vector2d a = px(t[e]), b = px(t[(e + 1) % 3]);
+      img.line(a.x(), a.y(), b.x(), b.y(), grey);
+    }
+  }
+  for (std::size_t k = 1; k < plan.body_path.size(); ++k) {
+    const Eigen::Vector2d a = px(plan.body_path[k - 1]), b = px(plan.body_path[k]);
+    img.line(a.x(), a.y(), b.x(), b.y(), white, 3);
+  }
+  for (std::size_t k = 1; k < plan.com_track.size(); ++k) {
+    const Eigen::Vector2d a = px(plan.com_track[k - 1].head<2>()),
+                          b = px(plan.com_track[k].head<2>());
+    img.line(a.x(), a.y(), b.x(), b.y(), black, 2);
+  }
+  static constexpr std::array<io::Rgb, 4> kLegColours{
+      {{230, 40, 40}, {40, 90, 230}, {255, 150, 0}, {0, 200, 220}}};
+  const double r = std::max(2.0, 0.012 * view.pixels_per_m);
+  for (const Footstep& f : plan.footsteps) {
+    const Eigen::Vector2d c = px(f.position_W.head<2>());
+    img.disc(c.x(), c.y(), r + 1.0, black);
+    img.disc(c.x(), c.y(), r, kLegColours[index(f.leg)]);
+  }
+  return img;
+}
+
+void save_plan(const std::string& path, const PlanResult& plan, const PlanRequest& request) {
+  io::write_file_atomic(path, plan_to_json(plan, request));
+}
+
+}  // namespace footfall::planners
