@@ -6,6 +6,7 @@ add_executable(footfall
   args.cpp
   progress.cpp
   model_options.cpp
+  navigation.cpp
   report_table.cpp
   plan_command.cpp
   terrain_command.cpp
@@ -16,3 +17,6 @@ add_executable(footfall
 target_link_libraries(footfall PRIVATE footfall::core footfall::terrain footfall::planners
                       nlohmann_json::nlohmann_json footfall_warnings)
 set_target_properties(footfall PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+# Where `footfall plan --scorer learned` finds data/weights when neither
+# FOOTFALL_DATA_DIR nor an installed share/footfall is there.
+target_compile_definitions(footfall PRIVATE FOOTFALL_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -13,6 +13,7 @@
 #include "footfall/terrain/heightmap.hpp"
 #include "footfall/terrain/terrain.hpp"
 #include "model_options.hpp"
+#include "navigation.hpp"
 #include "quiet_stderr.hpp"
 
 namespace footfall::cli {
@@ -21,12 +22,23 @@ namespace {
 
 Args plan_args() {
   std::vector<OptionSpec> specs{
+      {"preset", "NAME",
+       "scorers: instead of one plan, plan 10 random start-goal pairs on every generated kind "
+       "at difficulties 0.3, 0.6, 1 with each scorer and print the table",
+       ""},
+      {"pairs", "N", "--preset scorers: start-goal pairs per terrain", "10"},
+      {"threads", "N", "--preset scorers: worker threads", "2"},
+      {"json", "FILE", "--preset scorers: write every run here (JSON)", ""},
+      {"quiet", "", "no progress output", ""},
       {"terrain", "FILE", "the terrain (.bt, .ot, or an IHMC height map .json)", ""},
       {"start", "X,Y,YAW", "start pose [m, m, rad]", ""},
       {"goal", "X,Y", "goal position [m]", ""},
       {"tolerance", "M", "goal tolerance: the COM within this of the goal [m]", "0.15"},
       {"scorer", "NAME", "learned (needs --weights), hand, zero or random", "hand"},
-      {"weights", "FILE", "learned weights (from footfall train --out)", ""},
+      {"weights", "FILE",
+       "learned weights (default: data/weights/navigation.json, from footfall train --preset "
+       "navigation)",
+       ""},
       {"robot", "NAME", "robot preset: small or medium", "small"},
       {"com", "RULE", "COM shift rule: fixed, centroid, incentre or refine", "incentre"},
       {"grid", "NAME", "action grid: nav144 (turns), seed70 or seed70-zero", "nav144"},
@@ -51,6 +63,21 @@ int plan_command(std::span<char* const> argv) {
     std::cout << a.help();
     return 0;
   }
+  if (a.given("preset")) {
+    if (a.str("preset") != "scorers")
+      throw Error("unknown preset '" + a.str("preset") + "' (expected scorers)");
+    for (const char* o :
+         {"terrain", "start", "goal", "scorer", "out", "png", "robot", "com", "grid"})
+      if (a.given(o))
+        throw Error(std::string("option '--") + o + "' does not apply to --preset scorers");
+    CompareOptions c;
+    c.weights_path = a.given("weights") ? a.str("weights") : default_weights_path();
+    c.pairs = static_cast<int>(a.integer("pairs", 1, 10000));
+    c.threads = static_cast<int>(a.integer("threads", 1, 256));
+    c.seed = a.seed("seed");
+    if (a.given("steps")) c.max_steps = static_cast<int>(a.integer("steps", 1, 10'000'000));
+    return compare_scorers(c, a.flag("quiet"), a.given("json") ? a.str("json") : "");
+  }
   for (const char* o : {"terrain", "start", "goal"})
     if (!a.given(o)) throw Error(std::string("footfall plan needs --") + o);
   planners::PlanRequest q;
@@ -70,7 +97,7 @@ int plan_command(std::span<char* const> argv) {
   std::optional<WeightsFile> weights;
   if (a.given("weights")) weights = load_weights(a.str("weights"));
   if (scorer == "learned") {
-    if (!weights) throw Error("footfall plan --scorer learned needs --weights FILE");
+    if (!weights) weights = load_weights(default_weights_path());
     q.scorer = std::make_shared<LearnedScorer>(weights->value, weights->training.gamma,
                                                weights->training.target);
   } else if (scorer == "hand") {

@@ -8,6 +8,7 @@
 #include "footfall/learning/report_experiment.hpp"
 #include "footfall/learning/weights_io.hpp"
 #include "model_options.hpp"
+#include "navigation.hpp"
 #include "progress.hpp"
 #include "report_table.hpp"
 #include "terrain_walks.hpp"
@@ -23,8 +24,10 @@ Args train_args() {
        "fixed rule, raw features, gamma 1, argmax V(s')), seed-report (run the report's "
        "experiment side by side with footfall's and print the table), com-rules (the "
        "learned scorer under each COM rule, same seeds), terrain (terrain39 features, alpha "
-       "0.01: for --terrain) or terrain-kinds (train and walk on every generated terrain kind "
-       "and difficulty, and print the table)",
+       "0.005: for --terrain), terrain-kinds (train and walk on every generated terrain kind "
+       "and difficulty, and print the table) or navigation (a curriculum over every generated "
+       "kind with random start-goal pairs, for footfall plan; --trajectories per terrain, "
+       "default 40)",
        "footfall"},
       {"trajectories", "N", "training episodes", "100"},
       {"transitions", "N", "stop after N transitions in all (0: no limit)", "0"},
@@ -67,8 +70,8 @@ void apply_preset(const std::string& preset, TrainOptions& t, std::string& com) 
     return;
   }
   throw Error("unknown preset '" + preset +
-              "' (expected footfall, report-literal, seed-report, com-rules, terrain or "
-              "terrain-kinds)");
+              "' (expected footfall, report-literal, seed-report, com-rules, terrain, "
+              "terrain-kinds or navigation)");
 }
 
 TrainOptions train_options(const Args& a, std::string& com) {
@@ -127,6 +130,29 @@ int train_command(std::span<char* const> argv) {
   }
   if (a.str("preset") == "seed-report" || a.str("preset") == "com-rules")
     return run_experiment(a, a.str("preset"));
+  if (a.str("preset") == "navigation") {
+    for (const char* single : {"features", "scaling", "update", "target", "alpha", "gamma",
+                               "epsilon", "com", "transitions", "robot", "grid", "terrain", "start",
+                               "goal", "cell", "max-surface-z", "json"})
+      if (a.given(single))
+        throw Error(std::string("option '--") + single + "' does not apply to --preset navigation");
+    NavigationOptions o;
+    if (a.given("trajectories"))
+      o.trajectories_per_terrain = static_cast<int>(a.integer("trajectories", 1, 1'000'000));
+    if (a.given("step-cap")) o.step_cap = static_cast<int>(a.integer("step-cap", 1, 1'000'000));
+    o.seed = a.seed("seed");
+    const auto t0 = std::chrono::steady_clock::now();
+    const WeightsFile w = train_navigation(o, a.flag("quiet"));
+    std::printf("navigation training: %lld transitions in %.1f s%s\n",
+                static_cast<long long>(w.transitions),
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+                w.diverged ? "; weights diverged" : "");
+    if (a.given("out")) {
+      save_weights(a.str("out"), w);
+      std::printf("weights written to %s\n", a.str("out").c_str());
+    }
+    return 0;
+  }
   if (a.str("preset") == "terrain-kinds") {
     for (const char* single : {"out", "com", "seed", "transitions", "robot", "grid", "terrain",
                                "start", "goal", "cell", "max-surface-z"})

@@ -61,6 +61,7 @@ TraversabilityGrid TraversabilityGrid::from_footholds(const FootholdMap& map,
       const int cj = static_cast<int>((c.y() - fg.origin_W.y()) / fg.cell_m);
       int n = 0, valid = 0;
       double slope = 0.0, rough = 0.0;
+      float lo = std::numeric_limits<float>::infinity(), hi = -lo;
       // Sampled every other foothold cell: the fraction, not every cell, matters.
       const int stride = std::max(1, r / 6);
       for (int dj = -r; dj <= r; dj += stride) {
@@ -72,6 +73,8 @@ TraversabilityGrid TraversabilityGrid::from_footholds(const FootholdMap& map,
           const FootholdCell& cell = map.cell(a, b);
           if (!cell.valid()) continue;
           ++valid;
+          lo = std::min(lo, cell.height_m);
+          hi = std::max(hi, cell.height_m);
           slope += cell.slope_rad;
           rough += cell.roughness_m;
         }
@@ -79,10 +82,10 @@ TraversabilityGrid TraversabilityGrid::from_footholds(const FootholdMap& map,
       const std::size_t k = static_cast<std::size_t>(j) * t.geometry_.nx + i;
       const double f = n > 0 ? static_cast<double>(valid) / n : 0.0;
       t.fraction_[k] = static_cast<float>(f);
-      // The centre itself must be on the map with support under it.
-      const FootholdCell* centre = map.at(c.x(), c.y());
-      if (f >= o.min_valid_fraction && valid > 0 && centre != nullptr &&
-          centre->reason != FootholdReason::kNoSupport)
+      // The body may stand over a gap its feet straddle: the fraction and the
+      // height spread decide, not the cell under the centre.
+      const double spread_limit = o.max_height_spread_steps * robot.max_step_height_m;
+      if (f >= o.min_valid_fraction && valid > 0 && hi - lo <= spread_limit)
         t.cost_[k] = static_cast<float>(1.0 + (1.0 - f) + o.slope_weight * slope / valid +
                                         o.roughness_weight * rough / valid);
     }
@@ -234,6 +237,7 @@ PlanResult FootstepPlanner::plan(const PlanRequest& q) const {
     config.terrain = q.map;
     config.goal_tolerance_m = 0.0;
     config.keep_feet_on_their_side = true;  // the planner turns
+    config.reward = q.reward;
     const StepModel model(config, ReferencePath(path.points));
     const HandTunedScorer hand(q.robot);
     const Scorer& scorer = q.scorer ? *q.scorer : hand;

@@ -35,7 +35,7 @@ def weights(tmp_path_factory):
 def test_help_lists_the_commands():
     r = run("--help")
     assert r.returncode == 0
-    assert "train" in r.stdout and "walk" in r.stdout
+    assert "train" in r.stdout and "walk" in r.stdout and "plan" in r.stdout
 
 
 def test_no_arguments_is_a_usage_error():

@@ -200,3 +200,56 @@ def test_train_and_walk_on_terrain(tmp_path):
     expect_bad_input(run("walk", "--scorer", "hand", "--terrain", t, "--start", "-3,0,0"),
                      "start pose", "off the terrain")
     expect_bad_input(run("walk", "--scorer", "hand", "--terrain", t, "--goal", "1"), "--goal")
+
+
+def test_plan_writes_json_and_picture(tmp_path):
+    t = tmp_path / "flat.bt"
+    assert run("terrain", "gen", "--kind", "flat", "--length", "8", "--width", "6", "--out",
+               t).returncode == 0
+    out, png = tmp_path / "plan.json", tmp_path / "plan.png"
+    r = run("plan", "--terrain", t, "--start", "1,0,0", "--goal", "4,1", "--scorer", "hand",
+            "--out", out, "--png", png)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.startswith("success: hand,")
+    plan = json.loads(out.read_text())
+    assert plan["format"] == "footfall.plan" and plan["version"] == 1
+    assert plan["status"] == "success" and plan["message"]
+    assert plan["frame_id"] == "map"
+    assert {f["leg"] for f in plan["footsteps"]} == {"LF", "RF", "LH", "RH"}
+    assert len(plan["footsteps"]) == plan["steps"] + 4
+    assert min(plan["margins"]) >= 0.0
+    assert plan["body_path"][0] == [1.0, 0.0] and plan["body_path"][-1] == [4.0, 1.0]
+    png_size(png)
+    # The same request twice: the same plan, timings aside.
+    again = tmp_path / "again.json"
+    run("plan", "--terrain", t, "--start", "1,0,0", "--goal", "4,1", "--scorer", "hand",
+        "--out", again)
+    a, b = json.loads(out.read_text()), json.loads(again.read_text())
+    a.pop("timings"), b.pop("timings")
+    assert a == b
+
+
+def test_plan_failures_are_statuses_and_bad_input_exits_2(tmp_path):
+    t = tmp_path / "flat.bt"
+    run("terrain", "gen", "--kind", "flat", "--out", t)
+    out = tmp_path / "plan.json"
+    r = run("plan", "--terrain", t, "--start", "-5,0,0", "--goal", "4,0", "--out", out)
+    assert r.returncode == 0, r.stderr  # a planning outcome, not bad input
+    assert json.loads(out.read_text())["status"] == "invalid_request"
+    assert "off the map" in json.loads(out.read_text())["message"]
+    expect_bad_input(run("plan", "--terrain", t, "--goal", "4,0"), "needs --start")
+    expect_bad_input(run("plan", "--terrain", t, "--start", "1,0", "--goal", "4,0"), "--start")
+    expect_bad_input(run("plan", "--terrain", t, "--start", "1,0,0", "--goal", "4,0",
+                         "--scorer", "psychic"), "unknown scorer")
+    expect_bad_input(run("plan", "--terrain", t, "--start", "1,0,0", "--goal", "4,0",
+                         "--grid", "hex"), "unknown action grid")
+    expect_bad_input(run("plan", "--preset", "everything"), "unknown preset")
+
+
+def test_plan_uses_the_shipped_navigation_weights(tmp_path):
+    t = tmp_path / "flat.bt"
+    run("terrain", "gen", "--kind", "flat", "--out", t)
+    r = run("plan", "--terrain", t, "--start", "0.5,0,0", "--goal", "3,0", "--scorer", "learned",
+            "--steps", "50")
+    assert r.returncode == 0, r.stderr
+    assert ": learned," in r.stdout

@@ -32,7 +32,8 @@ StepModel::StepModel(StepModelConfig config, ReferencePath path)
       r.pull_weight_per_m, r.reach_slack, r.nominal_step_cells, r.solver.max_evaluations);
   FOOTFALL_CHECK(
       std::isfinite(config_.reward.fall_reward) && std::isfinite(config_.reward.stuck_reward) &&
-          std::isfinite(config_.reward.fall_epsilon_m) && config_.reward.fall_epsilon_m >= 0.0,
+          std::isfinite(config_.reward.fall_epsilon_m) && config_.reward.fall_epsilon_m >= 0.0 &&
+          std::isfinite(config_.reward.progress_per_m),
       config_.reward.fall_reward, config_.reward.stuck_reward, config_.reward.fall_epsilon_m);
   FOOTFALL_CHECK(config_.goal_tolerance_m >= 0.0 && std::isfinite(config_.goal_tolerance_m),
                  config_.goal_tolerance_m);
@@ -174,6 +175,8 @@ StepOutcome StepModel::step(const State& s, int a, Transition& out, StepPass pas
     return out.outcome;
   out.outcome = is_fall(out.next, config_.reward) ? StepOutcome::kFall : StepOutcome::kStable;
   out.reward = step_reward(out.next, config_.reward);
+  if (config_.reward.progress_per_m != 0.0)
+    out.reward += config_.reward.progress_per_m * (out.next.path.arclength_m - s.path.arclength_m);
   return out.outcome;
 }
 

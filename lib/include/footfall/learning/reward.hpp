@@ -10,7 +10,14 @@ struct RewardOptions {
   double fall_reward{-100.0};   ///< r_s on a fall
   double stuck_reward{-100.0};  ///< reward when no feasible action is left
   double fall_epsilon_m{0.0};   ///< a state with S_m < −ε is a fall
+  /// Reward per metre the COM advances along the path in a step. 0 is the
+  /// report's reward; goal-directed planning and its training use
+  /// kNavigationProgressReward, without which a learned value walks in
+  /// tiny steps (every stable step earns its margin, progress earns nothing).
+  double progress_per_m{0.0};
 };
+
+inline constexpr double kNavigationProgressReward = 1.0;
 
 /// True when `s` is a fall: degenerate support or margin below −ε.
 inline bool is_fall(const State& s, const RewardOptions& o) {

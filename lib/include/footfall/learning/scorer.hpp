@@ -67,11 +67,11 @@ class ZeroScorer final : public Scorer {
 
 /// The weights of the hand-tuned footstep cost (higher score is better).
 struct HandTunedWeights {
-  double margin{10.0};    ///< per metre of stability margin of the next triangle
-  double progress{2.0};   ///< per metre of COM progress along the path
+  double margin{10.0};     ///< per metre of stability margin of the next triangle
+  double progress{2.0};    ///< per metre of COM progress along the path
   double direction{10.0};  ///< per unit of e1 [m] + e2 [rad]
-  double stance{3.0};     ///< per metre of mean foot distance from under its hip
-  double fall{-100.0};    ///< added on a fall
+  double stance{3.0};      ///< per metre of mean foot distance from under its hip
+  double fall{-100.0};     ///< added on a fall
 };
 
 /// A classic engineered footstep cost: margin, progress, direction errors and

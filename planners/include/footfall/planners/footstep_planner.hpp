@@ -20,11 +20,14 @@ namespace footfall::planners {
 
 /// Where the body can go: a coarse grid over the foothold map.
 struct TraversabilityOptions {
-  double cell_m{0.1};               ///< coarse cell
-  double footprint_radius_m{0.0};   ///< disc checked around a body position; 0 = from the robot
-  double min_valid_fraction{0.55};  ///< of the footholds inside the disc
-  double slope_weight{2.0};         ///< cost per radian of mean slope
-  double roughness_weight{100.0};   ///< cost per metre of mean roughness
+  double cell_m{0.1};              ///< coarse cell
+  double footprint_radius_m{0.0};  ///< disc checked around a body position; 0 = from the robot
+  double min_valid_fraction{0.4};  ///< of the footholds inside the disc
+  double slope_weight{2.0};        ///< cost per radian of mean slope
+  double roughness_weight{100.0};  ///< cost per metre of mean roughness
+  /// Largest spread of foothold heights under the body, as a multiple of the
+  /// robot's max_step_height_m: a wall or a deep step is not traversable.
+  double max_height_spread_steps{2.0};
 };
 
 /// A coarse grid of body positions: traversable or not, and a cost ≥ 1.
@@ -104,6 +107,8 @@ struct PlanRequest {
   RobotModel robot{};
   ComRule com_rule{ComRule::kIncentre};
   std::string grid{"nav144"};  ///< action grid preset (its cell is the robot's)
+  /// The step reward the scorers see; planning rewards progress.
+  RewardOptions reward{.progress_per_m = kNavigationProgressReward};
   int max_steps{2000};
   double max_time_s{10.0};
   std::uint64_t seed{1};

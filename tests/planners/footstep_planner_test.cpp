@@ -1,0 +1,227 @@
+#include "footfall/planners/footstep_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <thread>
+
+#include "footfall/learning/state.hpp"
+#include "footfall/stability/support_polygon.hpp"
+
+namespace footfall::planners {
+namespace {
+
+/// A flat 8 m × 6 m map at 2 cm, optionally with a wall or a gap across x = 4
+/// from y = −3 to y = 1.5 (open above).
+std::shared_ptr<FootholdMap> map(char obstacle = ' ') {
+  HeightGrid g;
+  g.geometry.origin_W = {0.0, -3.0};
+  g.geometry.cell_m = 0.02;
+  g.geometry.nx = 400;
+  g.geometry.ny = 300;
+  g.height_m.assign(g.geometry.cell_count(), 0.0F);
+  for (int j = 0; j < g.geometry.ny; ++j)
+    for (int i = 0; i < g.geometry.nx; ++i) {
+      const Eigen::Vector2d p = g.geometry.centre_W(i, j);
+      if (std::abs(p.x() - 4.0) < 0.2 && p.y() < 1.5) {
+        if (obstacle == 'w') g.at(i, j) = 1.0F;  // a 1 m wall
+        if (obstacle == 'g') g.at(i, j) = std::numeric_limits<float>::quiet_NaN();
+      }
+    }
+  return std::make_shared<FootholdMap>(FootholdMap::from_heights(g));
+}
+
+PlanRequest request(std::shared_ptr<FootholdMap> m, Eigen::Vector3d start, Eigen::Vector2d goal) {
+  PlanRequest q;
+  q.map = std::move(m);
+  q.start = start;
+  q.goal = goal;
+  return q;
+}
+
+/// True when the path crosses the obstacle band where the body could not
+/// straddle it: more than a footprint radius (0.2 m) from the band's open end.
+bool crosses_blocked_band(const std::vector<Eigen::Vector2d>& path) {
+  for (std::size_t k = 1; k < path.size(); ++k)
+    for (int s = 0; s <= 100; ++s) {
+      const Eigen::Vector2d p = path[k - 1] + (path[k] - path[k - 1]) * (s / 100.0);
+      if (std::abs(p.x() - 4.0) < 0.2 && p.y() < 1.3) return true;
+    }
+  return false;
+}
+
+TEST(BodyPathPrior, GoesAroundAWallAndAGapTheSameWayForTheSameSeed) {
+  const RobotModel robot;
+  for (char obstacle : {'w', 'g'}) {
+    const auto m = map(obstacle);
+    const TraversabilityGrid grid = TraversabilityGrid::from_footholds(*m, robot);
+    EXPECT_FALSE(grid.traversable({4.0, -1.0}));
+    EXPECT_TRUE(grid.traversable({2.0, -1.0}));
+    const BodyPathPrior prior;
+    const BodyPath a = prior.plan(grid, {2.0, -1.0}, {6.0, -1.0}, 7);
+    ASSERT_TRUE(a.found) << a.message;
+    EXPECT_FALSE(crosses_blocked_band(a.points)) << obstacle;
+    EXPECT_EQ(a.points.front(), Eigen::Vector2d(2.0, -1.0));
+    EXPECT_EQ(a.points.back(), Eigen::Vector2d(6.0, -1.0));
+    for (const auto& p : a.points) EXPECT_TRUE(grid.traversable(p));
+    const BodyPath b = prior.plan(grid, {2.0, -1.0}, {6.0, -1.0}, 7);
+    EXPECT_EQ(a.points, b.points);  // bit for bit
+    // No way through when the opening is closed as well.
+    const BodyPath none = prior.plan(grid, {2.0, -1.0}, {4.0, -1.0}, 7);
+    EXPECT_FALSE(none.found);
+  }
+}
+
+TEST(ReferencePathErrors, E1AndE2OnHandMadePaths) {
+  // An L-shaped path: along +x to (2, 0), then along +y.
+  const ReferencePath path({{0.0, 0.0}, {2.0, 0.0}, {2.0, 2.0}});
+  Stance st = nominal_stance(RobotModel{}, {1.0, 0.3}, 0.2, 0.0, Leg::kLH);
+  State s;
+  s.stance = st;
+  complete_state(path, s);
+  EXPECT_NEAR(s.e1_m, 0.3, 1e-9);    // 0.3 m left of the first leg
+  EXPECT_NEAR(s.e2_rad, 0.2, 1e-9);  // heading 0.2 rad off its tangent
+  st = nominal_stance(RobotModel{}, {2.4, 1.0}, 1.0, 0.0, Leg::kLH);
+  s.stance = st;
+  complete_state(path, s);
+  EXPECT_NEAR(s.e1_m, 0.4, 1e-9);                         // right of the second leg
+  EXPECT_NEAR(s.e2_rad, std::abs(1.0 - M_PI / 2), 1e-9);  // its tangent is +y
+  EXPECT_NEAR(s.path.arclength_m, 3.0, 1e-9);
+}
+
+/// Every state's margin recomputed from the plan's own footsteps and COM.
+void expect_stable_everywhere(const PlanResult& r) {
+  std::array<Eigen::Vector3d, 4> feet{};
+  ASSERT_GE(r.footsteps.size(), 4u);
+  for (int k = 0; k < 4; ++k) feet[index(r.footsteps[k].leg)] = r.footsteps[k].position_W;
+  ASSERT_EQ(r.com_track.size(), r.footsteps.size() - 3);
+  for (std::size_t step = 0; step < r.com_track.size(); ++step) {
+    if (step > 0) {
+      const Footstep& f = r.footsteps[3 + step];
+      feet[index(f.leg)] = f.position_W;
+    }
+    // The next leg to lift is the one after the last placed, in 1-4-2-3 order.
+    const Leg last = step == 0 ? Leg::kRF : r.footsteps[3 + step].leg;  // start: LH lifts first
+    const Leg next = next_in_sequence(last);
+    std::array<Eigen::Vector2d, 3> tri;
+    int n = 0;
+    for (Leg leg : kLegs)
+      if (leg != next) tri[n++] = feet[index(leg)].head<2>();
+    const Support sup = triangle_support(tri[0], tri[1], tri[2], r.com_track[step].head<2>());
+    EXPECT_GE(sup.margin_m, 0.0) << "state " << step;
+    EXPECT_NEAR(sup.margin_m, r.margins[step], 1e-9) << "state " << step;
+  }
+}
+
+TEST(FootstepPlanner, FlatGroundThreeAheadOneLeftSucceedsWithEveryMarginNonNegative) {
+  const PlanResult r = FootstepPlanner().plan(request(map(), {1.0, 0.0, 0.0}, {4.0, 1.0}));
+  ASSERT_EQ(r.status, PlanStatus::kSuccess) << r.message;
+  EXPECT_LE(r.distance_to_goal_m, 0.15);
+  EXPECT_GT(r.steps, 20);
+  EXPECT_EQ(static_cast<int>(r.scores.size()), r.steps);
+  expect_stable_everywhere(r);
+  // Footsteps are in the world frame and on the ground the map gives.
+  for (const Footstep& f : r.footsteps) EXPECT_EQ(f.position_W.z(), 0.0);
+}
+
+TEST(FootstepPlanner, AUTurnToAGoalBehindSucceeds) {
+  const PlanResult r = FootstepPlanner().plan(request(map(), {4.0, 0.0, 0.0}, {1.0, 0.5}));
+  ASSERT_EQ(r.status, PlanStatus::kSuccess) << r.message;
+  expect_stable_everywhere(r);
+  // The body turned around: the last heading points along −x.
+  const auto& f = r.footsteps;
+  Eigen::Vector2d front = Eigen::Vector2d::Zero(), hind = Eigen::Vector2d::Zero();
+  std::array<Eigen::Vector3d, 4> last{};
+  for (const Footstep& s : f) last[index(s.leg)] = s.position_W;
+  front = 0.5 * (last[index(Leg::kLF)] + last[index(Leg::kRF)]).head<2>();
+  hind = 0.5 * (last[index(Leg::kLH)] + last[index(Leg::kRH)]).head<2>();
+  EXPECT_LT((front - hind).x(), 0.0);
+}
+
+TEST(FootstepPlanner, InvalidRequestsReturnAStatusAndAMessageNeverAThrow) {
+  const auto m = map('w');
+  const FootstepPlanner planner;
+  const auto status = [&](PlanRequest q, PlanStatus expected, const std::string& needle) {
+    PlanResult r;
+    EXPECT_NO_THROW(r = planner.plan(q));
+    EXPECT_EQ(r.status, expected) << r.message;
+    EXPECT_NE(r.message.find(needle), std::string::npos) << r.message;
+  };
+  status(request(m, {-2.0, 0.0, 0.0}, {6.0, 0.0}), PlanStatus::kInvalidRequest,
+         "start is off the map");
+  status(request(m, {1.0, 0.0, 0.0}, {9.0, 0.0}), PlanStatus::kInvalidRequest,
+         "goal is off the map");
+  status(request(m, {1.0, 0.0, 0.0}, {4.0, -1.0}), PlanStatus::kInvalidRequest, "obstacle");
+  status(request(m, {std::nan(""), 0.0, 0.0}, {6.0, 0.0}), PlanStatus::kInvalidRequest,
+         "not finite");
+  status(request(m, {1.0, 0.0, 0.0}, {std::nan(""), 0.0}), PlanStatus::kInvalidRequest,
+         "not finite");
+  status(request(nullptr, {1.0, 0.0, 0.0}, {6.0, 0.0}), PlanStatus::kInvalidRequest,
+         "no foothold map");
+  PlanRequest q = request(m, {1.0, 0.0, 0.0}, {6.0, 0.0});
+  q.max_steps = 0;
+  status(q, PlanStatus::kInvalidRequest, "step budget");
+  q = request(m, {1.0, 0.0, 0.0}, {6.0, 0.0});
+  q.robot.thigh_length_m = 0.0;
+  status(q, PlanStatus::kInvalidRequest, "thigh_length_m");
+  q = request(m, {1.0, 0.0, 0.0}, {6.0, 0.0});
+  q.max_steps = 5;
+  status(q, PlanStatus::kBudgetExhausted, "step budget ran out");
+  // A goal enclosed by gaps: no body path.
+  const auto enclosed = [] {
+    HeightGrid g;
+    g.geometry.origin_W = {0.0, -3.0};
+    g.geometry.cell_m = 0.02;
+    g.geometry.nx = 400;
+    g.geometry.ny = 300;
+    g.height_m.assign(g.geometry.cell_count(), 0.0F);
+    for (int j = 0; j < g.geometry.ny; ++j)
+      for (int i = 0; i < g.geometry.nx; ++i)
+        if (std::abs(g.geometry.centre_W(i, j).x() - 4.0) < 0.3) g.at(i, j) = std::nanf("");
+    return std::make_shared<FootholdMap>(FootholdMap::from_heights(g));
+  }();
+  status(request(enclosed, {1.0, 0.0, 0.0}, {6.0, 0.0}), PlanStatus::kNoBodyPath, "no body path");
+}
+
+TEST(FootstepPlanner, FourThreadsPlanTheSameAsSerial) {
+  const auto m = map('w');
+  const std::vector<PlanRequest> requests{
+      request(m, {1.0, -1.0, 0.0}, {6.0, -1.0}), request(m, {1.0, 2.0, 0.0}, {6.0, 2.0}),
+      request(m, {6.5, 2.0, 3.1}, {1.5, 2.2}), request(m, {2.0, 0.0, 0.5}, {3.0, 2.0})};
+  const FootstepPlanner planner;
+  std::vector<PlanResult> serial;
+  for (const auto& q : requests) serial.push_back(planner.plan(q));
+  std::vector<PlanResult> parallel(requests.size());
+  {
+    std::vector<std::jthread> pool;
+    for (std::size_t k = 0; k < requests.size(); ++k)
+      pool.emplace_back([&, k] { parallel[k] = planner.plan(requests[k]); });
+  }
+  for (std::size_t k = 0; k < requests.size(); ++k) {
+    EXPECT_EQ(parallel[k].status, serial[k].status) << k;
+    EXPECT_EQ(parallel[k].body_path, serial[k].body_path) << k;
+    ASSERT_EQ(parallel[k].footsteps.size(), serial[k].footsteps.size()) << k;
+    for (std::size_t s = 0; s < serial[k].footsteps.size(); ++s)
+      EXPECT_EQ(parallel[k].footsteps[s].position_W, serial[k].footsteps[s].position_W);
+  }
+  // Not a vacuous comparison: every plan took steps.
+  for (const auto& r : serial) EXPECT_GT(r.steps, 10) << r.message;
+}
+
+TEST(PlanIo, JsonHasStatusMessageAndFootstepsInTheMapFrame) {
+  const PlanRequest q = request(map(), {1.0, 0.0, 0.0}, {2.5, 0.0});
+  const PlanResult r = FootstepPlanner().plan(q);
+  const std::string j = plan_to_json(r, q);
+  EXPECT_NE(j.find("\"format\": \"footfall.plan\""), std::string::npos);
+  EXPECT_NE(j.find("\"status\": \"success\""), std::string::npos);
+  EXPECT_NE(j.find("\"frame_id\": \"map\""), std::string::npos);
+  EXPECT_NE(j.find("\"leg\": \"LH\""), std::string::npos);
+  for (std::string_view s :
+       {"success", "fell", "stuck", "no_body_path", "invalid_request", "budget_exhausted"})
+    EXPECT_EQ(to_string(plan_status_from_string(s)), s);
+}
+
+}  // namespace
+}  // namespace footfall::planners
