@@ -65,6 +65,26 @@ terrain::SampleOptions sample_options(const Args& args, double default_cell_m) {
   return o;
 }
 
+terrain::Terrain load_terrain_file(const std::string& file) {
+  if (file.size() > 5 && file.compare(file.size() - 5, 5, ".json") == 0)
+    return terrain::Terrain::from_heights(terrain::read_ihmc_heightmap(file));
+  const QuietStderr quiet;
+  return terrain::Terrain::load(file);
+}
+
+std::shared_ptr<const Scorer> make_scorer(const std::string& name, const WeightsFile* weights,
+                                          const RobotModel& robot) {
+  if (name == "learned") {
+    if (weights == nullptr) throw Error("--scorer learned needs --weights FILE");
+    return std::make_shared<LearnedScorer>(weights->value, weights->training.gamma,
+                                           weights->training.target);
+  }
+  if (name == "hand") return std::make_shared<HandTunedScorer>(robot);
+  if (name == "zero") return std::make_shared<ZeroScorer>();
+  if (name == "random") return std::make_shared<RandomScorer>();
+  throw Error("unknown scorer '" + name + "' (expected learned, hand, zero or random)");
+}
+
 StepModel make_model(const Args& args, ComRule rule, const RobotModel* robot_default,
                      const ActionGrid* grid_default) {
   StepModelConfig c;
@@ -85,13 +105,7 @@ StepModel make_model(const Args& args, ComRule rule, const RobotModel* robot_def
       if (args.given(o)) throw Error(std::string("option '--") + o + "' needs --terrain");
     return StepModel(c, ReferencePath::straight(Eigen::Vector2d::Zero(), 0.0, kFlatPathLength_m));
   }
-  const std::string file = args.str("terrain");
-  const terrain::Terrain t = [&] {
-    if (file.size() > 5 && file.compare(file.size() - 5, 5, ".json") == 0)
-      return terrain::Terrain::from_heights(terrain::read_ihmc_heightmap(file));
-    const QuietStderr quiet;
-    return terrain::Terrain::load(file);
-  }();
+  const terrain::Terrain t = load_terrain_file(args.str("terrain"));
   auto map = std::make_shared<FootholdMap>(t.sample(sample_options(args, c.grid.cell_m)));
   const GridGeometry& g = map->geometry();
   const double mid_y = 0.5 * (g.origin_W.y() + g.max_W().y());

@@ -9,6 +9,7 @@
 
 #include "args.hpp"
 #include "footfall/learning/step_model.hpp"
+#include "footfall/learning/weights_io.hpp"
 #include "footfall/terrain/terrain.hpp"
 
 namespace footfall::cli {
@@ -24,6 +25,15 @@ terrain::SampleOptions sample_options(const Args& args, double default_cell_m);
 /// "x,y" or "x,y,yaw" as numbers; `count` of them (0: any number, at least
 /// one). @throws Error naming the option.
 std::vector<double> number_list(const Args& args, const std::string& name, std::size_t count);
+
+/// A terrain file: .bt or .ot (OctoMap, its chatter muted) or an IHMC
+/// height map (.json). @throws Error naming the file.
+terrain::Terrain load_terrain_file(const std::string& path);
+
+/// A scorer by name: learned (needs `weights`, which must outlive it), hand,
+/// zero or random. @throws Error for an unknown name or missing weights.
+std::shared_ptr<const Scorer> make_scorer(const std::string& name, const WeightsFile* weights,
+                                          const RobotModel& robot);
 
 /// A walk model. Without --terrain: flat ground and a straight path along +x
 /// from the origin. With it: the terrain's footholds, and a straight path from

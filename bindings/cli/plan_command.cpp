@@ -96,26 +96,9 @@ int plan_command(std::span<char* const> argv) {
   const std::string scorer = a.str("scorer");
   std::optional<WeightsFile> weights;
   if (a.given("weights")) weights = load_weights(a.str("weights"));
-  if (scorer == "learned") {
-    if (!weights) weights = load_weights(default_weights_path());
-    q.scorer = std::make_shared<LearnedScorer>(weights->value, weights->training.gamma,
-                                               weights->training.target);
-  } else if (scorer == "hand") {
-    q.scorer = std::make_shared<HandTunedScorer>(q.robot);
-  } else if (scorer == "zero") {
-    q.scorer = std::make_shared<ZeroScorer>();
-  } else if (scorer == "random") {
-    q.scorer = std::make_shared<RandomScorer>();
-  } else {
-    throw Error("unknown scorer '" + scorer + "' (expected learned, hand, zero or random)");
-  }
-  const std::string file = a.str("terrain");
-  const terrain::Terrain t = [&] {
-    if (file.size() > 5 && file.compare(file.size() - 5, 5, ".json") == 0)
-      return terrain::Terrain::from_heights(terrain::read_ihmc_heightmap(file));
-    const QuietStderr quiet;
-    return terrain::Terrain::load(file);
-  }();
+  if (scorer == "learned" && !weights) weights = load_weights(default_weights_path());
+  q.scorer = make_scorer(scorer, weights ? &*weights : nullptr, q.robot);
+  const terrain::Terrain t = load_terrain_file(a.str("terrain"));
   const auto map = std::make_shared<FootholdMap>(t.sample(sample_options(a, q.robot.grid_cell_m)));
   q.map = map;
   const planners::PlanResult plan = planners::FootstepPlanner().plan(q);

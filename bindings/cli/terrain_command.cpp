@@ -54,11 +54,6 @@ std::string take_file(std::span<char* const>& argv, const char* sub) {
   return file;
 }
 
-terrain::Terrain load_quietly(const std::string& file) {
-  const QuietStderr quiet;
-  return terrain::Terrain::load(file);
-}
-
 void write_picture(const FootholdMap& map, const std::string& path) {
   io::draw_foothold_map(map, kPictureSide).write_png(path);
 }
@@ -236,7 +231,7 @@ int info(std::span<char* const> argv) {
     std::cout << a.help();
     return 0;
   }
-  const terrain::Terrain t = load_quietly(file);
+  const terrain::Terrain t = load_terrain_file(file);
   const FootholdMap map = t.sample(sample_options(a, 0.0));
   print_info(file, t, map, a.flag("json"));
   return 0;
@@ -259,7 +254,7 @@ int sample(std::span<char* const> argv) {
   const std::string out = a.str("out");
   if (!out.empty() && !ends_with(out, ".csv") && !ends_with(out, ".pgm") && !ends_with(out, ".png"))
     throw Error("option '--out': '" + out + "' must end in .csv, .pgm or .png");
-  const terrain::Terrain t = load_quietly(file);
+  const terrain::Terrain t = load_terrain_file(file);
   const terrain::SampleOptions so = sample_options(a, 0.0);
   const HeightGrid heights = t.heights(so);
   const FootholdMap map = FootholdMap::from_heights(heights, so.foothold, file);

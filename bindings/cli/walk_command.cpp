@@ -67,19 +67,8 @@ int walk_command(std::span<char* const> argv) {
                                              : ComRule::kIncentre;
   const StepModel model =
       make_model(a, rule, weights ? &weights->robot : nullptr, weights ? &weights->grid : nullptr);
-  std::unique_ptr<Scorer> scorer;
-  if (scorer_name == "learned") {
-    scorer = std::make_unique<LearnedScorer>(weights->value, weights->training.gamma,
-                                             weights->training.target);
-  } else if (scorer_name == "zero") {
-    scorer = std::make_unique<ZeroScorer>();
-  } else if (scorer_name == "hand") {
-    scorer = std::make_unique<HandTunedScorer>(model.config().robot);
-  } else if (scorer_name == "random") {
-    scorer = std::make_unique<RandomScorer>();
-  } else {
-    throw Error("unknown scorer '" + scorer_name + "' (expected learned, zero, hand or random)");
-  }
+  const std::shared_ptr<const Scorer> scorer =
+      make_scorer(scorer_name, weights ? &*weights : nullptr, model.config().robot);
   const WalkResult w =
       walk(model, *scorer,
            WalkOptions{.max_steps = static_cast<int>(a.integer("steps", 0, 100'000'000)),

@@ -15,13 +15,18 @@ namespace {
 
 /// A flat 8 m × 6 m map at 2 cm, optionally with a wall or a gap across x = 4
 /// from y = −3 to y = 1.5 (open above).
-std::shared_ptr<FootholdMap> map(char obstacle = ' ') {
+HeightGrid flat_8_by_6() {
   HeightGrid g;
   g.geometry.origin_W = {0.0, -3.0};
   g.geometry.cell_m = 0.02;
   g.geometry.nx = 400;
   g.geometry.ny = 300;
   g.height_m.assign(g.geometry.cell_count(), 0.0F);
+  return g;
+}
+
+std::shared_ptr<FootholdMap> map(char obstacle = ' ') {
+  HeightGrid g = flat_8_by_6();
   for (int j = 0; j < g.geometry.ny; ++j)
     for (int i = 0; i < g.geometry.nx; ++i) {
       const Eigen::Vector2d p = g.geometry.centre_W(i, j);
@@ -171,12 +176,7 @@ TEST(FootstepPlanner, InvalidRequestsReturnAStatusAndAMessageNeverAThrow) {
   status(q, PlanStatus::kBudgetExhausted, "step budget ran out");
   // A goal enclosed by gaps: no body path.
   const auto enclosed = [] {
-    HeightGrid g;
-    g.geometry.origin_W = {0.0, -3.0};
-    g.geometry.cell_m = 0.02;
-    g.geometry.nx = 400;
-    g.geometry.ny = 300;
-    g.height_m.assign(g.geometry.cell_count(), 0.0F);
+    HeightGrid g = flat_8_by_6();
     for (int j = 0; j < g.geometry.ny; ++j)
       for (int i = 0; i < g.geometry.nx; ++i)
         if (std::abs(g.geometry.centre_W(i, j).x() - 4.0) < 0.3) g.at(i, j) = std::nanf("");
