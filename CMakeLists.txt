@@ -9,6 +9,7 @@ endif()
 option(FOOTFALL_BUILD_TESTS "Build the GoogleTest suites and register them with ctest" ON)
 option(FOOTFALL_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 option(FOOTFALL_WERROR "Treat compiler warnings as errors" OFF)
+option(FOOTFALL_BUILD_PYTHON "Build the Python module (pybind11)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

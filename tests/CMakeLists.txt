@@ -60,6 +60,16 @@ set_tests_properties(cli_tests PROPERTIES
   ENVIRONMENT "FOOTFALL_CLI=$<TARGET_FILE:footfall>;FOOTFALL_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
 add_subdirectory(readme)
 
+# The Python module from the build tree (not in the sanitizer presets: an
+# instrumented module cannot load into an uninstrumented interpreter).
+if(FOOTFALL_BUILD_PYTHON)
+  add_test(NAME python_tests
+           COMMAND ${FOOTFALL_PYTHON3} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_tests PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;FOOTFALL_CLI=$<TARGET_FILE:footfall>;FOOTFALL_DATA_DIR=${PROJECT_SOURCE_DIR}/data;README=${PROJECT_SOURCE_DIR}/README.md")
+endif()
+
 # The installed package, used from outside: install into a fresh prefix, then
 # build and run tests/consumer against it (find_package(footfall CONFIG)),
 # with this build's compiler flags (the sanitizer presets need them).
@@ -68,5 +78,7 @@ add_test(NAME consumer_package
                  -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
                  "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
+                 -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
+                 "-DPYTHON=$<$<BOOL:${FOOTFALL_BUILD_PYTHON}>:${FOOTFALL_PYTHON3}>"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 set_tests_properties(consumer_package PROPERTIES TIMEOUT 600)

@@ -33,3 +33,14 @@ execute_process(COMMAND ${prefix}/bin/footfall --version RESULT_VARIABLE rc)
 if(rc)
   message(FATAL_ERROR "the installed footfall tool does not run: ${rc}")
 endif()
+# The installed Python module, imported from the prefix alone.
+if(PYTHON)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env
+                          PYTHONPATH=${prefix}/${LIBDIR}/python3/dist-packages
+                          ${PYTHON} -c
+                          "import footfall, footfall.plot; m = footfall.Terrain.generate('flat').sample(); assert m.valid_fraction() > 0.9; print(footfall.__file__)"
+                  RESULT_VARIABLE rc)
+  if(rc)
+    message(FATAL_ERROR "the installed Python module does not import: ${rc}")
+  endif()
+endif()

@@ -1,0 +1,34 @@
+# The Python module `footfall` (pybind11 from Debian). The package in the
+# build tree is ${PROJECT_BINARY_DIR}/python/footfall: put ${PROJECT_BINARY_DIR}/python
+# on PYTHONPATH to import it there.
+find_program(FOOTFALL_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT FOOTFALL_PYTHON3)
+  find_program(FOOTFALL_PYTHON3 NAMES python3 REQUIRED)
+endif()
+# Debian's interpreter, not one that comes first on PATH (api-crib §1.6);
+# FindPython before pybind11 so pybind11 uses it.
+set(Python3_EXECUTABLE ${FOOTFALL_PYTHON3})
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 CONFIG REQUIRED)
+
+set(FOOTFALL_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/footfall)
+pybind11_add_module(footfall_python MODULE
+  src/module.cpp
+  src/errors.cpp
+  src/model.cpp
+  src/terrain.cpp
+  src/learning.cpp
+  src/planning.cpp
+)
+set_target_properties(footfall_python PROPERTIES OUTPUT_NAME _footfall
+                      LIBRARY_OUTPUT_DIRECTORY ${FOOTFALL_PYTHON_DIR}
+                      INSTALL_RPATH "$ORIGIN/../../..")
+target_link_libraries(footfall_python PRIVATE footfall::core footfall::terrain footfall::planners
+                      footfall_warnings)
+foreach(f __init__.py plot.py)
+  configure_file(footfall/${f} ${FOOTFALL_PYTHON_DIR}/${f} COPYONLY)
+endforeach()
+
+set(FOOTFALL_PYTHON_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/footfall)
+install(TARGETS footfall_python LIBRARY DESTINATION ${FOOTFALL_PYTHON_INSTALL_DIR})
+install(FILES footfall/__init__.py footfall/plot.py DESTINATION ${FOOTFALL_PYTHON_INSTALL_DIR})

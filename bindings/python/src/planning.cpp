@@ -1,0 +1,139 @@
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+
+#include "bindings.hpp"
+#include "footfall/planners/footstep_planner.hpp"
+#include "learning_types.hpp"
+
+namespace footfall::python {
+
+namespace {
+
+/// The request as Python sees it: the scorer by name plus optional weights.
+struct PyPlanRequest {
+  std::shared_ptr<const FootholdMap> map;
+  Eigen::Vector3d start{Eigen::Vector3d::Zero()};
+  Eigen::Vector2d goal{Eigen::Vector2d::Zero()};
+  double goal_tolerance{0.15};
+  std::string scorer{"hand"};
+  std::shared_ptr<const WeightsFile> weights;
+  RobotModel robot{};
+  std::string com{"incentre"};
+  int max_steps{2000};
+  double max_time{10.0};
+  std::uint64_t seed{1};
+
+  planners::PlanRequest to_cpp() const {
+    planners::PlanRequest q;
+    q.map = map;
+    q.start = start;
+    q.goal = goal;
+    q.goal_tolerance_m = goal_tolerance;
+    q.robot = robot;
+    q.com_rule = com_rule_from_string(com);
+    q.scorer = scorer_by_name(scorer, weights, robot);
+    q.max_steps = max_steps;
+    q.max_time_s = max_time;
+    q.seed = seed;
+    return q;
+  }
+};
+
+}  // namespace
+
+void define_planning(py::module_& m) {
+  using planners::PlanResult;
+  using planners::PlanStatus;
+  py::enum_<PlanStatus>(m, "PlanStatus")
+      .value("success", PlanStatus::kSuccess)
+      .value("fell", PlanStatus::kFell)
+      .value("stuck", PlanStatus::kStuck)
+      .value("no_body_path", PlanStatus::kNoBodyPath)
+      .value("invalid_request", PlanStatus::kInvalidRequest)
+      .value("budget_exhausted", PlanStatus::kBudgetExhausted);
+
+  py::class_<PyPlanRequest>(m, "PlanRequest", "A start pose, a goal and how to plan between them.")
+      .def(py::init<>())
+      .def_readwrite("map", &PyPlanRequest::map)
+      .def_readwrite("start", &PyPlanRequest::start, "(x, y, yaw) [m, m, rad]")
+      .def_readwrite("goal", &PyPlanRequest::goal, "(x, y) [m]")
+      .def_readwrite("goal_tolerance", &PyPlanRequest::goal_tolerance)
+      .def_readwrite("scorer", &PyPlanRequest::scorer, "'learned', 'hand', 'zero' or 'random'")
+      .def_readwrite("weights", &PyPlanRequest::weights, "Weights for the learned scorer")
+      .def_readwrite("robot", &PyPlanRequest::robot)
+      .def_readwrite("com", &PyPlanRequest::com)
+      .def_readwrite("max_steps", &PyPlanRequest::max_steps)
+      .def_readwrite("max_time", &PyPlanRequest::max_time)
+      .def_readwrite("seed", &PyPlanRequest::seed)
+      .def("__repr__", [](const PyPlanRequest& q) {
+        return "PlanRequest(start=(" + std::to_string(q.start.x()) + ", " +
+               std::to_string(q.start.y()) + "), goal=(" + std::to_string(q.goal.x()) + ", " +
+               std::to_string(q.goal.y()) + "), scorer='" + q.scorer + "')";
+      });
+
+  py::class_<PlanResult>(m, "PlanResult", "What a plan gives back; `status` says how it ended.")
+      .def_readonly("status", &PlanResult::status)
+      .def_readonly("message", &PlanResult::message)
+      .def_readonly("steps", &PlanResult::steps)
+      .def_readonly("distance_to_goal", &PlanResult::distance_to_goal_m)
+      .def_readonly("path_length", &PlanResult::path_length_m)
+      .def_property_readonly(
+          "footsteps",
+          [](const PlanResult& r) {
+            Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> p(
+                static_cast<Eigen::Index>(r.footsteps.size()), 3);
+            for (std::size_t k = 0; k < r.footsteps.size(); ++k)
+              p.row(static_cast<Eigen::Index>(k)) = r.footsteps[k].position_W;
+            return p;
+          },
+          "(n, 3) foot positions in the world frame `map` [m]")
+      .def_property_readonly(
+          "legs",
+          [](const PlanResult& r) {
+            py::array_t<int> legs(static_cast<py::ssize_t>(r.footsteps.size()));
+            auto v = legs.mutable_unchecked<1>();
+            for (std::size_t k = 0; k < r.footsteps.size(); ++k)
+              v(static_cast<py::ssize_t>(k)) = static_cast<int>(r.footsteps[k].leg);
+            return legs;
+          },
+          "(n,) leg of each footstep: 0 LF, 1 RF, 2 LH, 3 RH")
+      .def_property_readonly("com_track",
+                             [](const PlanResult& r) {
+                               Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> c(
+                                   static_cast<Eigen::Index>(r.com_track.size()), 3);
+                               for (std::size_t k = 0; k < r.com_track.size(); ++k)
+                                 c.row(static_cast<Eigen::Index>(k)) = r.com_track[k];
+                               return c;
+                             })
+      .def_readonly("margins", &PlanResult::margins)
+      .def_readonly("scores", &PlanResult::scores)
+      .def_readonly("body_path", &PlanResult::body_path)
+      .def_property_readonly("seconds", [](const PlanResult& r) { return r.timings.total_s; })
+      .def("__repr__", [](const PlanResult& r) {
+        return "PlanResult(" + std::string(planners::to_string(r.status)) + ", " +
+               std::to_string(r.steps) + " steps)";
+      });
+
+  py::class_<planners::FootstepPlanner>(m, "FootstepPlanner",
+                                        "Plans footsteps to a goal; reentrant.")
+      .def(py::init<>())
+      .def(
+          "plan",
+          [](const planners::FootstepPlanner& p, const PyPlanRequest& q) {
+            const planners::PlanRequest request = q.to_cpp();
+            py::gil_scoped_release release;
+            return p.plan(request);
+          },
+          py::arg("request"), "Never raises for a bad request: see PlanResult.status.")
+      .def_static(
+          "to_json",
+          [](const PlanResult& r, const PyPlanRequest& q) {
+            return planners::plan_to_json(r, q.to_cpp());
+          },
+          py::arg("result"), py::arg("request"), "The plan as footfall.plan JSON text.");
+}
+
+}  // namespace footfall::python

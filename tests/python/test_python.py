@@ -1,0 +1,169 @@
+"""The Python module: bindings, errors, threads, and plans equal to the CLI's."""
+
+import json
+import os
+import re
+import subprocess
+import threading
+
+import numpy as np
+import pytest
+
+import footfall
+import footfall.plot
+
+CLI = os.environ.get("FOOTFALL_CLI", "footfall")
+DATA = os.environ.get("FOOTFALL_DATA_DIR", "data")
+
+
+@pytest.fixture(scope="module")
+def flat():
+    return footfall.Terrain.generate("flat", length=8.0, width=6.0)
+
+
+def test_model_types_have_values_and_reprs():
+    robot = footfall.RobotModel.preset("medium")
+    assert robot.thigh_length == pytest.approx(0.30)
+    assert "medium" in repr(robot)
+    grid = footfall.ActionGrid.preset("seed70", 0.02)
+    assert len(grid) == 70 and grid.offset(0)[0] == pytest.approx(0.02)
+    stance = footfall.Stance.nominal(footfall.RobotModel())
+    assert stance.feet.shape == (4, 3)
+    assert stance.next_leg == footfall.Leg.LH
+    assert footfall.triangle_margin((0, 0), (1, 0), (0, 1), (0.25, 0.25)) == pytest.approx(0.25)
+    assert footfall.triangle_margin((0, 0), (1, 0), (0, 1), (2, 2)) < 0
+    phi, names = footfall.features("seed35")
+    assert len(phi) == 35 and names[3] == "e1"
+
+
+def test_terrain_and_foothold_arrays(tmp_path):
+    t = footfall.Terrain.generate("gaps", difficulty=0.3, seed=1)
+    fmap = t.sample()
+    assert fmap.shape == (100, 300)
+    assert fmap.height.shape == fmap.valid.shape == fmap.slope.shape == (100, 300)
+    assert np.isnan(fmap.height).any()  # the gaps
+    assert fmap.valid.dtype == bool and 0.5 < fmap.valid.mean() < 1.0
+    assert fmap.height_at(0.4, 0.0) == pytest.approx(0.0, abs=0.02)
+    path = str(tmp_path / "g.bt")
+    t.save(path)
+    back = footfall.Terrain.load(path)
+    assert back.info().leaf_count == t.info().leaf_count
+    ihmc = footfall.Terrain.load(os.path.join(DATA, "terrains", "ihmc", "ramp.json"))
+    assert ihmc.info().resolution == pytest.approx(0.03)
+    assert "stairs_up" in footfall.terrain_kinds
+
+
+def test_errors_become_python_exceptions(tmp_path):
+    with pytest.raises(OSError, match="no such file"):
+        footfall.Terrain.load(str(tmp_path / "missing.bt"))
+    bad = tmp_path / "bad.bt"
+    bad.write_bytes(b"not an octree")
+    with pytest.raises(ValueError, match="bad.bt"):
+        footfall.Terrain.load(str(bad))
+    with pytest.raises(ValueError, match="unknown terrain kind 'lava'"):
+        footfall.Terrain.generate("lava")
+    with pytest.raises(ValueError, match="difficulty"):
+        footfall.Terrain.generate("flat", difficulty=2.0)
+    with pytest.raises(ValueError, match="unknown robot preset"):
+        footfall.RobotModel.preset("huge")
+
+
+def test_train_with_progress_and_walk(tmp_path):
+    calls = []
+    weights = footfall.train(trajectories=5, seed=3, com="fixed",
+                             progress=lambda done, total: calls.append((done, total)))
+    assert calls == [(k, 5) for k in range(1, 6)]
+    assert weights.feature_set == "seed35" and len(weights.values) == 35
+    path = str(tmp_path / "w.json")
+    weights.save(path)
+    again = footfall.Weights.load(path)
+    assert np.array_equal(again.values, weights.values)
+    w = footfall.walk(scorer="learned", weights=again, max_steps=50, com="fixed")
+    assert w["end"] in ("cap", "fall", "stuck", "goal")
+    hand = footfall.walk(map=footfall.Terrain.generate("stairs_up").sample(), scorer="hand",
+                         max_steps=400)
+    assert hand["end"] == "goal"
+    with pytest.raises(ValueError, match="needs weights"):
+        footfall.walk(scorer="learned")
+
+
+def request(fmap, start, goal, scorer="hand"):
+    q = footfall.PlanRequest()
+    q.map, q.start, q.goal, q.scorer = fmap, start, goal, scorer
+    return q
+
+
+def test_plan_result_arrays_and_statuses(flat):
+    fmap = flat.sample()
+    r = footfall.FootstepPlanner().plan(request(fmap, (1.0, 0.0, 0.0), (4.0, 1.0)))
+    assert r.status == footfall.PlanStatus.success, r.message
+    assert r.footsteps.shape == (r.steps + 4, 3)
+    assert set(r.legs.tolist()) == {0, 1, 2, 3}
+    assert min(r.margins) >= 0.0
+    assert "success" in repr(r)
+    off = footfall.FootstepPlanner().plan(request(fmap, (-5.0, 0.0, 0.0), (4.0, 1.0)))
+    assert off.status == footfall.PlanStatus.invalid_request
+    assert "off the map" in off.message
+    doc = json.loads(footfall.FootstepPlanner.to_json(r, request(fmap, (1.0, 0.0, 0.0), (4.0, 1.0))))
+    assert doc["status"] == "success"
+
+
+def test_python_plan_equals_the_cli_plan(flat, tmp_path):
+    path = str(tmp_path / "flat.bt")
+    flat.save(path)
+    out = tmp_path / "plan.json"
+    cli = subprocess.run([CLI, "plan", "--terrain", path, "--start", "1,0,0", "--goal", "4,1",
+                          "--scorer", "hand", "--seed", "5", "--out", str(out)],
+                         capture_output=True, text=True, timeout=120)
+    assert cli.returncode == 0, cli.stderr
+    expected = json.loads(out.read_text())
+    q = request(footfall.Terrain.load(path).sample(0.02), (1.0, 0.0, 0.0), (4.0, 1.0))
+    q.seed = 5
+    r = footfall.FootstepPlanner().plan(q)
+    assert r.status.name == expected["status"]
+    assert r.steps == expected["steps"]
+    assert np.array_equal(r.footsteps, np.array([f["position"] for f in expected["footsteps"]]))
+
+
+def test_threads_plan_concurrently_with_the_gil_released(flat):
+    fmap = flat.sample()
+    goals = [(4.0, 1.0), (6.0, -1.0), (2.5, 2.0), (7.0, 0.0)]
+    serial = [footfall.FootstepPlanner().plan(request(fmap, (1.0, 0.0, 0.0), g)) for g in goals]
+    results = [None] * len(goals)
+
+    def work(k):
+        results[k] = footfall.FootstepPlanner().plan(request(fmap, (1.0, 0.0, 0.0), goals[k]))
+
+    threads = [threading.Thread(target=work, args=(k,)) for k in range(len(goals))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    for a, b in zip(serial, results):
+        assert a.status == b.status and np.array_equal(a.footsteps, b.footsteps)
+
+
+def test_plots_write_pictures(flat, tmp_path):
+    fmap = flat.sample()
+    r = footfall.FootstepPlanner().plan(request(fmap, (1.0, 0.0, 0.0), (4.0, 1.0)))
+    for name, ax in (("terrain", footfall.plot.plot_terrain(fmap)),
+                     ("plan", footfall.plot.plot_plan(fmap, r)),
+                     ("bench", footfall.plot.plot_bench({"runs": [
+                         {"scorer": "hand", "status": "success"},
+                         {"scorer": "zero", "status": "fell"}]}))):
+        path = tmp_path / f"{name}.png"
+        footfall.plot.save(ax, str(path))
+        assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_readme_python_example_runs_as_written(tmp_path):
+    readme = open(os.environ["README"]).read()
+    block = re.search(r"```python\n(.*?)```", readme, re.S)
+    assert block, "README.md has no ```python block"
+    cwd = os.getcwd()
+    os.chdir(tmp_path)
+    try:
+        exec(compile(block.group(1), "README.md", "exec"), {})
+    finally:
+        os.chdir(cwd)
+    assert (tmp_path / "plan.png").exists()
