@@ -4,6 +4,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_executable(footfall
   main.cpp
   args.cpp
+  interrupt.cpp
   progress.cpp
   model_options.cpp
   navigation.cpp

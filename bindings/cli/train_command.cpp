@@ -1,12 +1,14 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include "commands.hpp"
 #include "footfall/error.hpp"
 #include "footfall/learning/report_experiment.hpp"
 #include "footfall/learning/weights_io.hpp"
+#include "interrupt.hpp"
 #include "model_options.hpp"
 #include "navigation.hpp"
 #include "progress.hpp"
@@ -47,6 +49,11 @@ Args train_args() {
       {"threads", "N", "seed-report, com-rules, terrain-kinds: worker threads", "2"},
       {"difficulties", "LIST", "terrain-kinds: difficulties, comma-separated", "0.3,0.6,1"},
       {"quiet", "", "no progress output", ""},
+      {"checkpoint", "FILE",
+       "save the run here every --checkpoint-every trajectories and on SIGINT/SIGTERM", ""},
+      {"checkpoint-every", "N", "trajectories between checkpoints", "10"},
+      {"resume", "FILE", "continue the run saved in this checkpoint (to the same final weights)",
+       ""},
   };
   for (auto& s : model_option_specs("incentre")) specs.push_back(s);
   return Args(
@@ -173,13 +180,67 @@ int train_command(std::span<char* const> argv) {
     return run_terrain_walks(o, a.flag("quiet"), a.given("json") ? a.str("json") : "");
   }
   std::string com;
-  const TrainOptions t = train_options(a, com);
-  const StepModel model = make_model(a, com_rule_from_string(com));
+  TrainOptions t;
+  std::optional<Checkpoint> resumed;
+  if (a.given("resume")) {
+    // The run's options, robot, grid and rule come from the checkpoint.
+    for (const char* o :
+         {"preset", "trajectories", "transitions", "step-cap", "seed", "features", "scaling",
+          "update", "target", "alpha", "gamma", "epsilon", "com", "robot", "grid"})
+      if (a.given(o))
+        throw Error(std::string("option '--") + o +
+                    "' does not apply to --resume: the checkpoint holds the run's options");
+    resumed = load_checkpoint(a.str("resume"));
+    t = resumed->weights.training;
+    com = std::string(to_string(resumed->weights.com_rule));
+  } else {
+    t = train_options(a, com);
+  }
+  const StepModel model = resumed ? make_model(a, resumed->weights.com_rule,
+                                               &resumed->weights.robot, &resumed->weights.grid)
+                                  : make_model(a, com_rule_from_string(com));
+  TrainState state = initial_train_state(model, t);
+  if (resumed) {
+    state.value = resumed->weights.value;
+    state.rng = Rng::from_state(resumed->rng_state);
+    state.episodes_done = resumed->episodes_done;
+    state.episode_steps = resumed->episode_steps;
+    state.transitions = resumed->weights.transitions;
+    state.diverged = resumed->weights.diverged;
+  }
+  const std::string checkpoint =
+      a.given("checkpoint") ? a.str("checkpoint") : (resumed ? a.str("resume") : "");
+  const int every = static_cast<int>(a.integer("checkpoint-every", 1, 1'000'000));
+  const auto save = [&](const TrainState& st) {
+    save_checkpoint(checkpoint,
+                    Checkpoint{WeightsFile{st.value, model.config().robot, model.config().grid,
+                                           model.config().com_rule, t, st.transitions, st.diverged},
+                               st.episodes_done, st.episode_steps, st.rng.state()});
+  };
+  const InterruptGuard interrupts;
   Progress bar("training", t.trajectories, a.flag("quiet"));
   const auto t0 = std::chrono::steady_clock::now();
-  const TrainResult r =
-      train_td0(model, t, [&](const TrainProgress& p) { bar.update(p.trajectory); });
+  train_td0_from(model, t, state, [&](const TrainProgress& p, const TrainState& st) {
+    bar.update(p.trajectory);
+    const bool stop = interrupted();
+    if (!checkpoint.empty() && (stop || p.trajectory % every == 0)) save(st);
+    return !stop;
+  });
   bar.finish();
+  if (interrupted()) {
+    if (checkpoint.empty()) {
+      std::fprintf(stderr, "footfall: interrupted after %d trajectories; no --checkpoint given\n",
+                   state.episodes_done);
+    } else {
+      std::fprintf(stderr,
+                   "footfall: interrupted after %d trajectories; resume with footfall train "
+                   "--resume %s\n",
+                   state.episodes_done, checkpoint.c_str());
+    }
+    return 130;
+  }
+  if (!checkpoint.empty()) save(state);
+  const TrainResult r{state.value, state.episode_steps, state.transitions, state.diverged};
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const WalkResult w = walk(model, LearnedScorer(r.value, t.gamma, t.target),

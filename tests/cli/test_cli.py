@@ -159,3 +159,46 @@ def test_refine_rule_and_com_rules_preset(tmp_path):
     assert [row["name"] for row in rows] == ["fixed", "centroid", "incentre", "refine"]
     for row in rows:
         assert {"min_margin_m", "mean_margin_m", "max_steps"} <= set(row)
+
+
+def test_interrupted_training_resumes_to_the_same_weights(tmp_path):
+    """SIGINT mid-run: exit 130, the last checkpoint intact; --resume then ends
+    with the weights of a run that was never interrupted, bit for bit."""
+    import signal
+    import time
+
+    args = ["train", "--trajectories", "120", "--seed", "4", "--com", "incentre", "--quiet"]
+    whole = tmp_path / "whole.json"
+    r = run(*args, "--out", str(whole))
+    assert r.returncode == 0, r.stderr
+
+    ckpt, out = tmp_path / "run.ckpt.json", tmp_path / "resumed.json"
+    proc = subprocess.Popen([CLI, *args, "--checkpoint", str(ckpt), "--checkpoint-every", "2"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.time() + 60
+    while not ckpt.exists() and time.time() < deadline and proc.poll() is None:
+        time.sleep(0.01)
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=120)
+    if proc.returncode == 0:
+        pytest.skip("the run finished before the signal arrived")
+    assert proc.returncode == 130, err
+    assert "resume with footfall train --resume" in err
+    saved = json.loads(ckpt.read_text())  # complete JSON: written by rename
+    done = saved["checkpoint"]["episodes_done"]
+    assert 0 < done < 120
+    assert len(saved["checkpoint"]["episode_steps"]) == done
+
+    r = run("train", "--resume", str(ckpt), "--quiet", "--out", str(out))
+    assert r.returncode == 0, r.stderr
+    a, b = json.loads(whole.read_text()), json.loads(out.read_text())
+    assert a["weights"] == b["weights"]
+    assert a["transitions"] == b["transitions"]
+    final = json.loads(ckpt.read_text())
+    assert final["checkpoint"]["episodes_done"] == 120
+
+    bad = tmp_path / "bad.ckpt.json"
+    bad.write_text(json.dumps({**saved, "checkpoint": {**saved["checkpoint"], "rng_state": [1]}}))
+    expect_bad_input(run("train", "--resume", str(bad)), "bad.ckpt.json", "rng_state")
+    expect_bad_input(run("train", "--resume", str(ckpt), "--alpha", "0.1"), "--alpha",
+                     "does not apply to --resume")

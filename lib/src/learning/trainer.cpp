@@ -85,21 +85,56 @@ struct EpisodeRunner {
 
 }  // namespace
 
-TrainResult train_td0(const StepModel& model, const TrainOptions& options, ValueFunction initial,
-                      const std::function<void(const TrainProgress&)>& on_episode) {
+TrainState initial_train_state(const StepModel& model, const TrainOptions& options) {
+  return TrainState{ValueFunction::zero(options.features, options.scaling, model.config().robot),
+                    Rng(options.seed),
+                    0,
+                    {},
+                    0,
+                    false};
+}
+
+void train_td0_from(
+    const StepModel& model, const TrainOptions& options, TrainState& state,
+    const std::function<bool(const TrainProgress&, const TrainState&)>& after_episode) {
   options.validate();
-  TrainResult result{std::move(initial), {}, 0, false};
-  Rng rng(options.seed);
-  EpisodeRunner runner{model, options, result.value, result, rng};
-  for (int ep = 0; ep < options.trajectories; ++ep) {
+  FOOTFALL_CHECK(state.episodes_done >= 0 && state.episodes_done <= options.trajectories,
+                 state.episodes_done, options.trajectories);
+  TrainResult result{std::move(state.value), std::move(state.episode_steps), state.transitions,
+                     state.diverged};
+  EpisodeRunner runner{model, options, result.value, result, state.rng};
+  bool stop = state.diverged;
+  while (!stop && state.episodes_done < options.trajectories) {
     const int steps = runner.run();
     result.episode_steps.push_back(steps < 0 ? 0 : steps);
-    if (on_episode)
-      on_episode(
-          TrainProgress{ep + 1, options.trajectories, steps < 0 ? 0 : steps, result.transitions});
-    if (steps < 0) break;
+    ++state.episodes_done;
+    stop = steps < 0;
+    // Hand the state back before the callback so it can be saved as it is.
+    state.value = result.value;
+    state.episode_steps = result.episode_steps;
+    state.transitions = result.transitions;
+    state.diverged = result.diverged;
+    if (after_episode && !after_episode(TrainProgress{state.episodes_done, options.trajectories,
+                                                      steps < 0 ? 0 : steps, result.transitions},
+                                        state))
+      return;
   }
-  return result;
+  state.value = std::move(result.value);
+  state.episode_steps = std::move(result.episode_steps);
+  state.transitions = result.transitions;
+  state.diverged = result.diverged;
+}
+
+TrainResult train_td0(const StepModel& model, const TrainOptions& options, ValueFunction initial,
+                      const std::function<void(const TrainProgress&)>& on_episode) {
+  TrainState state = initial_train_state(model, options);
+  state.value = std::move(initial);
+  train_td0_from(model, options, state, [&](const TrainProgress& p, const TrainState&) {
+    if (on_episode) on_episode(p);
+    return true;
+  });
+  return TrainResult{std::move(state.value), std::move(state.episode_steps), state.transitions,
+                     state.diverged};
 }
 
 TrainResult train_td0(const StepModel& model, const TrainOptions& options,

@@ -1,5 +1,7 @@
 #include "footfall/learning/weights_io.hpp"
 
+#include <charconv>
+
 #include <nlohmann/json.hpp>
 
 #include "../io/json_fields.hpp"
@@ -165,6 +167,43 @@ void save_weights(const std::string& path, const WeightsFile& w) {
 WeightsFile load_weights(const std::string& path) {
   const std::string text = io::read_file(path, "weights file");
   return weights_from_json(text, "weights file '" + path + "'");
+}
+
+void save_checkpoint(const std::string& path, const Checkpoint& c) {
+  json j = json::parse(weights_to_json(c.weights));
+  json rng = json::array();
+  for (std::uint64_t s : c.rng_state) rng.push_back(std::to_string(s));  // exact, as text
+  j["checkpoint"] = {
+      {"episodes_done", c.episodes_done}, {"episode_steps", c.episode_steps}, {"rng_state", rng}};
+  io::write_file_atomic(path, j.dump(2) + "\n");
+}
+
+Checkpoint load_checkpoint(const std::string& path) {
+  const std::string source = "checkpoint '" + path + "'";
+  const std::string text = io::read_file(path, "checkpoint");
+  const json j = io::parse_json(text, source);
+  Checkpoint c{weights_from_json(text, source), 0, {}, {}};
+  const JsonFields f(j, source);
+  const JsonFields k = f.object("checkpoint");
+  c.episodes_done = static_cast<int>(k.integer("episodes_done"));
+  if (c.episodes_done < 0 || c.episodes_done > c.weights.training.trajectories)
+    k.fail("episodes_done " + std::to_string(c.episodes_done) + " is outside 0.." +
+           std::to_string(c.weights.training.trajectories));
+  const Eigen::VectorXd steps = k.vector("episode_steps", c.episodes_done);
+  for (Eigen::Index i = 0; i < steps.size(); ++i)
+    c.episode_steps.push_back(static_cast<int>(steps[i]));
+  const json& rng = k.at("rng_state");
+  if (!rng.is_array() || rng.size() != 4) k.fail("'rng_state' must hold 4 numbers as text");
+  for (std::size_t i = 0; i < 4; ++i) {
+    if (!rng[i].is_string()) k.fail("'rng_state' must hold 4 numbers as text");
+    const std::string v = rng[i].get<std::string>();
+    std::uint64_t x = 0;
+    const auto r = std::from_chars(v.data(), v.data() + v.size(), x);
+    if (v.empty() || r.ec != std::errc() || r.ptr != v.data() + v.size())
+      k.fail("'rng_state'[" + std::to_string(i) + "] '" + v + "' is not a whole number");
+    c.rng_state[i] = x;
+  }
+  return c;
 }
 
 }  // namespace footfall

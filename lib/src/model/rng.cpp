@@ -1,5 +1,7 @@
 #include "footfall/model/rng.hpp"
 
+#include "footfall/error.hpp"
+
 namespace footfall {
 
 namespace {
@@ -50,6 +52,14 @@ std::uint32_t Rng::uniform_int(std::uint32_t n) {
 std::uint64_t mix_seed(std::uint64_t a, std::uint64_t b) {
   std::uint64_t x = a ^ (b * 0x9e3779b97f4a7c15ULL + 0x632be59bd9b4e019ULL);
   return splitmix64(x);
+}
+
+Rng Rng::from_state(const std::array<std::uint64_t, 4>& state) {
+  if (state[0] == 0 && state[1] == 0 && state[2] == 0 && state[3] == 0)
+    throw Error("random generator state: all zero is not a valid xoshiro256** state");
+  Rng r(0);
+  for (int k = 0; k < 4; ++k) r.s_[k] = state[k];
+  return r;
 }
 
 }  // namespace footfall

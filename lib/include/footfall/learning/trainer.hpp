@@ -10,6 +10,7 @@
 #include "footfall/learning/step_model.hpp"
 #include "footfall/learning/td0.hpp"
 #include "footfall/learning/value_function.hpp"
+#include "footfall/model/rng.hpp"
 
 namespace footfall {
 
@@ -48,6 +49,28 @@ struct TrainResult {
   /// stopped there and `value` holds the last finite weights.
   bool diverged{false};
 };
+
+/// Everything a training run carries from one episode to the next, so that
+/// a run stopped after any episode and resumed from this state ends with the
+/// same weights, bit for bit, as one that never stopped.
+struct TrainState {
+  ValueFunction value;
+  Rng rng{1};
+  int episodes_done{0};
+  std::vector<int> episode_steps;
+  std::int64_t transitions{0};
+  bool diverged{false};
+};
+
+/// The state a run of `options` starts from (W = 0, the seeded RNG).
+TrainState initial_train_state(const StepModel& model, const TrainOptions& options);
+
+/// Runs episodes from `state` until options.trajectories are done, the
+/// transition budget or divergence stops it, or `after_episode` returns
+/// false (then `state` is what a resume continues from).
+void train_td0_from(
+    const StepModel& model, const TrainOptions& options, TrainState& state,
+    const std::function<bool(const TrainProgress&, const TrainState&)>& after_episode);
 
 /// Trains from W = 0. Deterministic for a given model, options and seed.
 TrainResult train_td0(const StepModel& model, const TrainOptions& options,

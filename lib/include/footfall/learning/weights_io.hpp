@@ -4,9 +4,11 @@
 /// and scales, the robot, the action grid, the COM rule and the training
 /// settings that produced it.
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "footfall/learning/trainer.hpp"
 #include "footfall/learning/value_function.hpp"
@@ -43,5 +45,20 @@ WeightsFile weights_from_json(const std::string& text, const std::string& source
 void save_weights(const std::string& path, const WeightsFile& w);
 /// @throws Error naming the file when it is missing, unreadable or invalid.
 WeightsFile load_weights(const std::string& path);
+
+/// A training run stopped between episodes: the weights file so far plus
+/// what a resume needs (episodes done, their steps, the generator state).
+/// Its `weights` block is a complete weights file (format footfall.weights),
+/// so a checkpoint also loads with load_weights.
+struct Checkpoint {
+  WeightsFile weights;
+  int episodes_done{0};
+  std::vector<int> episode_steps;
+  std::array<std::uint64_t, 4> rng_state{};
+};
+/// Written atomically: an interrupted write leaves the previous checkpoint.
+void save_checkpoint(const std::string& path, const Checkpoint& c);
+/// @throws Error naming the file and the problem.
+Checkpoint load_checkpoint(const std::string& path);
 
 }  // namespace footfall

@@ -4,6 +4,7 @@
 /// same numbers on every platform and standard library (std's distributions
 /// are implementation-defined).
 
+#include <array>
 #include <cstdint>
 
 namespace footfall {
@@ -18,6 +19,11 @@ class Rng {
   double uniform01();
   /// Uniform integer in [0, n), unbiased; n > 0.
   std::uint32_t uniform_int(std::uint32_t n);
+
+  /// The whole generator state, to save and restore a stream exactly.
+  std::array<std::uint64_t, 4> state() const { return {s_[0], s_[1], s_[2], s_[3]}; }
+  /// @throws Error for the all-zero state (xoshiro's one invalid state).
+  static Rng from_state(const std::array<std::uint64_t, 4>& state);
 
  private:
   std::uint64_t s_[4];
