@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "footfall/error.hpp"
-#include "footfall/terrain/heightmap.hpp"
 #include "quiet_stderr.hpp"
 
 namespace footfall::cli {
@@ -66,10 +65,8 @@ terrain::SampleOptions sample_options(const Args& args, double default_cell_m) {
 }
 
 terrain::Terrain load_terrain_file(const std::string& file) {
-  if (file.size() > 5 && file.compare(file.size() - 5, 5, ".json") == 0)
-    return terrain::Terrain::from_heights(terrain::read_ihmc_heightmap(file));
   const QuietStderr quiet;
-  return terrain::Terrain::load(file);
+  return terrain::Terrain::load_any(file);
 }
 
 std::shared_ptr<const Scorer> make_scorer(const std::string& name, const WeightsFile* weights,

@@ -41,16 +41,6 @@ Pair draw_pair(Rng& rng) {
   return p;
 }
 
-std::shared_ptr<FootholdMap> generated_map(terrain::TerrainKind kind, double difficulty,
-                                           std::uint64_t seed) {
-  terrain::GeneratorOptions g;
-  g.kind = kind;
-  g.difficulty = difficulty;
-  g.seed = seed;
-  return std::make_shared<FootholdMap>(
-      terrain::Terrain::from_heights(terrain::generate_heights(g)).sample());
-}
-
 }  // namespace
 
 std::string default_weights_path() {
@@ -87,7 +77,8 @@ WeightsFile train_navigation(const NavigationOptions& o, bool quiet) {
   int done = 0;
   for (double d : stages) {
     for (std::string_view name : kinds) {
-      config.terrain = generated_map(terrain::terrain_kind_from_string(name), d, rng.next());
+      config.terrain =
+          generated_foothold_map(terrain::terrain_kind_from_string(name), d, rng.next());
       const Pair p = draw_pair(rng);
       const StepModel model(config, ReferencePath({p.start.head<2>(), p.goal}));
       t.seed = rng.next();
@@ -130,7 +121,9 @@ int compare_scorers(const CompareOptions& o, bool quiet, const std::string& json
   Progress maps("terrains", static_cast<int>(cases.size()), quiet);
   parallel_for(
       cases.size(), o.threads,
-      [&](std::size_t i) { cases[i].map = generated_map(cases[i].kind, cases[i].difficulty, 1); },
+      [&](std::size_t i) {
+        cases[i].map = generated_foothold_map(cases[i].kind, cases[i].difficulty, 1);
+      },
       [&](int done, int) { maps.update(done); });
   maps.finish();
   // One job per (case, pair, scorer); results land in their own slot.

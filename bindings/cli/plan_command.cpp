@@ -10,11 +10,9 @@
 #include "footfall/error.hpp"
 #include "footfall/learning/weights_io.hpp"
 #include "footfall/planners/footstep_planner.hpp"
-#include "footfall/terrain/heightmap.hpp"
 #include "footfall/terrain/terrain.hpp"
 #include "model_options.hpp"
 #include "navigation.hpp"
-#include "quiet_stderr.hpp"
 
 namespace footfall::cli {
 

@@ -32,13 +32,8 @@ constexpr const char* kUsage =
 
 constexpr int kPictureSide = 900;  // pixels along the longer side
 
-bool ends_with(const std::string& s, std::string_view suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 void require_octree_name(const std::string& path) {
-  if (!ends_with(path, ".bt") && !ends_with(path, ".ot"))
+  if (!path.ends_with(".bt") && !path.ends_with(".ot"))
     throw Error("option '--out': '" + path + "' must end in .bt or .ot");
 }
 
@@ -252,19 +247,19 @@ int sample(std::span<char* const> argv) {
   }
   if (!a.given("out") && !a.given("png")) throw Error("footfall terrain sample needs --out FILE");
   const std::string out = a.str("out");
-  if (!out.empty() && !ends_with(out, ".csv") && !ends_with(out, ".pgm") && !ends_with(out, ".png"))
+  if (!out.empty() && !out.ends_with(".csv") && !out.ends_with(".pgm") && !out.ends_with(".png"))
     throw Error("option '--out': '" + out + "' must end in .csv, .pgm or .png");
   const terrain::Terrain t = load_terrain_file(file);
   const terrain::SampleOptions so = sample_options(a, 0.0);
   const HeightGrid heights = t.heights(so);
   const FootholdMap map = FootholdMap::from_heights(heights, so.foothold, file);
-  if (ends_with(out, ".csv")) write_cells_csv(out, map);
-  if (ends_with(out, ".pgm")) {
+  if (out.ends_with(".csv")) write_cells_csv(out, map);
+  if (out.ends_with(".pgm")) {
     const Eigen::Vector2d range = terrain::write_pgm_heightmap(out, heights);
     std::printf("%s: grey 0..65535 spans heights %.4f..%.4f m (0 also marks no support)\n",
                 out.c_str(), range[0], range[1]);
   }
-  if (ends_with(out, ".png")) write_picture(map, out);
+  if (out.ends_with(".png")) write_picture(map, out);
   if (a.given("png")) write_picture(map, a.str("png"));
   std::printf("%s: %d x %d cells of %.4f m, %.1f %% valid\n", file.c_str(), map.geometry().nx,
               map.geometry().ny, map.geometry().cell_m, 100.0 * map.valid_fraction());

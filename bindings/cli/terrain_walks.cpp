@@ -43,17 +43,12 @@ struct CaseResult {
 bool passes(const WalkResult& w) { return w.end == WalkEnd::kGoal || w.steps >= kMinSteps; }
 
 CaseResult run_case(const Case& c, const TerrainWalkOptions& o) {
-  terrain::GeneratorOptions g;
-  g.kind = c.kind;
-  g.difficulty = c.difficulty;
-  g.seed = c.seed;
-  // Through the octree and back, as a terrain file would be read.
-  const terrain::Terrain t = terrain::Terrain::from_heights(terrain::generate_heights(g));
   StepModelConfig config;
   config.grid = action_grid_preset("seed70", config.robot.grid_cell_m);
   config.com_rule = ComRule::kIncentre;
-  config.terrain = std::make_shared<FootholdMap>(t.sample());
-  const StepModel model(config, ReferencePath({{kInset_m, 0.0}, {g.length_m - kInset_m, 0.0}}));
+  config.terrain = generated_foothold_map(c.kind, c.difficulty, c.seed);
+  const double length = terrain::GeneratorOptions{}.length_m;
+  const StepModel model(config, ReferencePath({{kInset_m, 0.0}, {length - kInset_m, 0.0}}));
   TrainOptions train = o.train;
   train.step_cap = o.step_cap;
   train.seed = c.seed;
@@ -95,6 +90,17 @@ nlohmann::json walk_json(const WalkResult& w) {
 }
 
 }  // namespace
+
+std::shared_ptr<FootholdMap> generated_foothold_map(terrain::TerrainKind kind, double difficulty,
+                                                    std::uint64_t seed) {
+  terrain::GeneratorOptions g;
+  g.kind = kind;
+  g.difficulty = difficulty;
+  g.seed = seed;
+  // Through the octree and back, as a terrain file would be read.
+  return std::make_shared<FootholdMap>(
+      terrain::Terrain::from_heights(terrain::generate_heights(g)).sample());
+}
 
 TrainOptions terrain_training() {
   TrainOptions t;

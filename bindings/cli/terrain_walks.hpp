@@ -2,12 +2,19 @@
 // The terrain-kinds experiment behind `footfall train --preset terrain-kinds`.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "footfall/learning/trainer.hpp"
+#include "footfall/terrain/generators.hpp"
 
 namespace footfall::cli {
+
+/// A generated 6 m × 2 m terrain (defaults of GeneratorOptions) voxelised and
+/// sampled back into footholds: the whole pipeline a terrain file goes through.
+std::shared_ptr<FootholdMap> generated_foothold_map(terrain::TerrainKind kind, double difficulty,
+                                                    std::uint64_t seed);
 
 /// The training used on terrain (preset `terrain`): terrain39 features, α = 0.005.
 TrainOptions terrain_training();

@@ -5,12 +5,14 @@
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "footfall/error.hpp"
 #include "footfall/io/atomic_file.hpp"
 #include "footfall/learning/policy.hpp"
 #include "footfall/model/stance.hpp"
 #include "footfall/name_table.hpp"
+#include "footfall/stability/support_triangle.hpp"
 
 namespace footfall::planners {
 
@@ -93,12 +95,16 @@ TraversabilityGrid TraversabilityGrid::from_footholds(const FootholdMap& map,
   return t;
 }
 
-double TraversabilityGrid::cost(const Eigen::Vector2d& p) const {
+std::optional<std::size_t> TraversabilityGrid::index_of(const Eigen::Vector2d& p) const {
   const double u = (p.x() - geometry_.origin_W.x()) / geometry_.cell_m;
   const double v = (p.y() - geometry_.origin_W.y()) / geometry_.cell_m;
-  if (!(u >= 0.0 && v >= 0.0 && u < geometry_.nx && v < geometry_.ny))
-    return std::numeric_limits<double>::infinity();
-  return cost_[static_cast<std::size_t>(static_cast<int>(v)) * geometry_.nx + static_cast<int>(u)];
+  if (!(u >= 0.0 && v >= 0.0 && u < geometry_.nx && v < geometry_.ny)) return std::nullopt;
+  return static_cast<std::size_t>(static_cast<int>(v)) * geometry_.nx + static_cast<int>(u);
+}
+
+double TraversabilityGrid::cost(const Eigen::Vector2d& p) const {
+  const auto k = index_of(p);
+  return k ? cost_[*k] : std::numeric_limits<double>::infinity();
 }
 
 bool TraversabilityGrid::traversable(const Eigen::Vector2d& p) const {
@@ -106,11 +112,8 @@ bool TraversabilityGrid::traversable(const Eigen::Vector2d& p) const {
 }
 
 double TraversabilityGrid::valid_fraction(const Eigen::Vector2d& p) const {
-  const double u = (p.x() - geometry_.origin_W.x()) / geometry_.cell_m;
-  const double v = (p.y() - geometry_.origin_W.y()) / geometry_.cell_m;
-  if (!(u >= 0.0 && v >= 0.0 && u < geometry_.nx && v < geometry_.ny)) return 0.0;
-  return fraction_[static_cast<std::size_t>(static_cast<int>(v)) * geometry_.nx +
-                   static_cast<int>(u)];
+  const auto k = index_of(p);
+  return k ? fraction_[*k] : 0.0;
 }
 
 // ---- the planner -------------------------------------------------------------
@@ -185,11 +188,7 @@ Eigen::Vector3d normal_at(const FootholdMap& map, const Eigen::Vector3d& p) {
 void record_state(const State& s, PlanResult& r) {
   r.com_track.push_back(s.stance.body.p_WB);
   r.margins.push_back(s.support.margin_m);
-  std::array<Eigen::Vector2d, 3> tri{};
-  int k = 0;
-  for (Leg leg : kLegs)
-    if (leg != s.stance.next_leg && k < 3) tri[k++] = s.stance.foot(leg).head<2>();
-  r.support_triangles.push_back(tri);
+  r.support_triangles.push_back(support_triangle(s.stance.p_WF, s.stance.next_leg));
 }
 
 }  // namespace

@@ -15,11 +15,6 @@ namespace footfall::terrain {
 
 namespace {
 
-bool ends_with(const std::string& s, std::string_view suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 [[noreturn]] void bad(const std::string& path, const std::string& what) {
   throw Error("heightmap '" + path + "': " + what);
 }
@@ -169,8 +164,8 @@ HeightGrid read_csv_heightmap(const std::string& path, const HeightmapImport& im
 }
 
 HeightGrid read_heightmap(const std::string& path, const HeightmapImport& im) {
-  if (ends_with(path, ".pgm")) return read_pgm_heightmap(path, im);
-  if (ends_with(path, ".csv")) return read_csv_heightmap(path, im);
+  if (path.ends_with(".pgm")) return read_pgm_heightmap(path, im);
+  if (path.ends_with(".csv")) return read_csv_heightmap(path, im);
   bad(path, "unknown extension (expected .pgm or .csv)");
 }
 

@@ -15,17 +15,13 @@
 
 #include "footfall/error.hpp"
 #include "footfall/io/atomic_file.hpp"
+#include "footfall/terrain/heightmap.hpp"
 
 namespace footfall::terrain {
 
 namespace {
 
 constexpr double kBytesPerVoxel = 100.0;  // OcTreeNode plus its share of inner nodes, measured
-
-bool ends_with(const std::string& s, std::string_view suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
 
 /// Checks a full (.ot) file's structure before OctoMap reads it. OctoMap's
 /// reader recurses once per child bit and does not check the stream: a
@@ -97,7 +93,7 @@ std::unique_ptr<octomap::OcTree> read_tree(const std::string& path) {
   if (std::filesystem::file_size(path, ec) == 0)
     throw Error("octree file '" + path + "': file is empty");
   std::unique_ptr<octomap::OcTree> tree;
-  if (ends_with(path, ".bt")) {
+  if (path.ends_with(".bt")) {
     tree = std::make_unique<octomap::OcTree>(0.1);
     // readBinary reports damage with `false` but may leave the tree half
     // filled: the tree is discarded then, never returned.
@@ -105,7 +101,7 @@ std::unique_ptr<octomap::OcTree> read_tree(const std::string& path) {
       throw Error("octree file '" + path +
                   "': not a readable binary octree (.bt): bad header, "
                   "truncated or damaged data");
-  } else if (ends_with(path, ".ot")) {
+  } else if (path.ends_with(".ot")) {
     const std::string bytes = io::read_file(path, "octree file");
     check_full_octree(path, bytes);
     std::istringstream in(bytes, std::ios::binary);
@@ -158,6 +154,11 @@ void SampleOptions::validate() const {
   if (!min_W.allFinite() || !max_W.allFinite())
     throw Error("sample options: the sampling window is not finite");
   foothold.validate();
+}
+
+Terrain Terrain::load_any(const std::string& path) {
+  if (path.ends_with(".json")) return from_heights(read_ihmc_heightmap(path));
+  return load(path);
 }
 
 Terrain Terrain::load(const std::string& path) {
@@ -235,9 +236,9 @@ Terrain Terrain::from_layers(const std::vector<HeightGrid>& layers, const BuildO
 void Terrain::save(const std::string& path) const {
   std::ostringstream out(std::ios::binary);
   bool ok = false;
-  if (ends_with(path, ".bt")) {
+  if (path.ends_with(".bt")) {
     ok = impl_->tree->writeBinaryConst(out);
-  } else if (ends_with(path, ".ot")) {
+  } else if (path.ends_with(".ot")) {
     ok = impl_->tree->write(out);
   } else {
     throw Error("terrain file '" + path + "': unknown extension (expected .bt or .ot)");

@@ -11,7 +11,6 @@
 
 #include "footfall/learning/step_model.hpp"
 #include "footfall/terrain/generators.hpp"
-#include "footfall/terrain/heightmap.hpp"
 #include "footfall/terrain/terrain.hpp"
 #include "test_support.hpp"
 
@@ -26,9 +25,7 @@ nlohmann::json manifest() {
 }
 
 Terrain load_entry(const nlohmann::json& e) {
-  const std::string file = kDir + e.at("file").get<std::string>();
-  if (file.ends_with(".json")) return Terrain::from_heights(read_ihmc_heightmap(file));
-  return Terrain::load(file);
+  return Terrain::load_any(kDir + e.at("file").get<std::string>());
 }
 
 TEST(Manifest, EveryEntryLoadsAndNamesItsSource) {

@@ -130,8 +130,8 @@ void define_learning(py::module_& m) {
          std::shared_ptr<const WeightsFile> weights, const Eigen::Vector2d& start,
          const Eigen::Vector2d& goal, int max_steps, const std::string& com,
          const RobotModel& robot, std::uint64_t seed) {
-        const StepModel model = walk_model(map, weights ? weights->robot : robot, com,
-                                           weights ? "seed70" : "seed70", start, goal);
+        const StepModel model =
+            walk_model(map, weights ? weights->robot : robot, com, "seed70", start, goal);
         const auto s = scorer_by_name(scorer, weights, model.config().robot);
         WalkResult w;
         {

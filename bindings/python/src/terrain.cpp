@@ -6,7 +6,6 @@
 
 #include "bindings.hpp"
 #include "footfall/terrain/generators.hpp"
-#include "footfall/terrain/heightmap.hpp"
 #include "footfall/terrain/terrain.hpp"
 
 namespace footfall::python {
@@ -30,9 +29,7 @@ void define_terrain(py::module_& m) {
           "load",
           [](const std::string& path) {
             py::gil_scoped_release release;
-            if (path.size() > 5 && path.compare(path.size() - 5, 5, ".json") == 0)
-              return Terrain::from_heights(terrain::read_ihmc_heightmap(path));
-            return Terrain::load(path);
+            return Terrain::load_any(path);
           },
           py::arg("path"), "Read a .bt or .ot file, or an IHMC height map (.json).")
       .def_static(

@@ -26,50 +26,50 @@ constexpr double kDivergenceBound = 1e100;
 struct EpisodeRunner {
   const StepModel& model;
   const TrainOptions& options;
-  ValueFunction& value;
-  TrainResult& result;
-  Rng& rng;
+  TrainState& state;  // its value is learned, its RNG drawn, its counts kept
   Transition chosen{}, scratch{};
   FeatureVector phi_s{}, phi_next{};
   Eigen::VectorXd before{};  // last finite weights, kept to undo a diverging step
 
   bool update(double delta) {
-    before = value.weights();
-    td0_update(value.weights(), phi_s, delta, options.alpha, options.update);
-    ++result.transitions;
-    if (!value.weights().allFinite() || value.weights().cwiseAbs().maxCoeff() > kDivergenceBound) {
-      value.weights() = before;
-      result.diverged = true;
+    before = state.value.weights();
+    td0_update(state.value.weights(), phi_s, delta, options.alpha, options.update);
+    ++state.transitions;
+    if (!state.value.weights().allFinite() ||
+        state.value.weights().cwiseAbs().maxCoeff() > kDivergenceBound) {
+      state.value.weights() = before;
+      state.diverged = true;
       return false;
     }
     return true;
   }
 
   bool budget_left() const {
-    return options.max_transitions == 0 || result.transitions < options.max_transitions;
+    return options.max_transitions == 0 || state.transitions < options.max_transitions;
   }
 
   /// Runs one episode; returns its stable steps, or −1 when training must stop.
   int run() {
-    const LearnedScorer scorer(value, options.gamma, options.target);
+    const LearnedScorer scorer(state.value, options.gamma, options.target);
     const PolicyOptions policy{.epsilon = options.epsilon};
     const Transition start = model.start();
     if (start.outcome == StepOutcome::kFall) return 0;
     State s = start.next;
-    value.features(s, phi_s);
+    state.value.features(s, phi_s);
     for (int step = 0; step < options.step_cap; ++step) {
       if (!budget_left()) return -1;
-      const Choice c = choose_action(model, s, scorer, policy, rng, chosen, scratch);
+      const Choice c = choose_action(model, s, scorer, policy, state.rng, chosen, scratch);
       if (c.action < 0) {  // Stuck: terminal, with the stuck reward
-        return update(td_error(model.config().reward.stuck_reward, 0.0, value.value(phi_s),
+        return update(td_error(model.config().reward.stuck_reward, 0.0, state.value.value(phi_s),
                                options.gamma, true))
                    ? step
                    : -1;
       }
       const bool terminal = chosen.outcome == StepOutcome::kFall;
-      value.features(chosen.next, phi_next);
-      const double v_next = terminal ? 0.0 : value.value(phi_next);
-      if (!update(td_error(chosen.reward, v_next, value.value(phi_s), options.gamma, terminal)))
+      state.value.features(chosen.next, phi_next);
+      const double v_next = terminal ? 0.0 : state.value.value(phi_next);
+      if (!update(
+              td_error(chosen.reward, v_next, state.value.value(phi_s), options.gamma, terminal)))
         return -1;
       if (terminal) return step;
       // Arriving ends the episode like the step cap does: the update above
@@ -100,29 +100,18 @@ void train_td0_from(
   options.validate();
   FOOTFALL_CHECK(state.episodes_done >= 0 && state.episodes_done <= options.trajectories,
                  state.episodes_done, options.trajectories);
-  TrainResult result{std::move(state.value), std::move(state.episode_steps), state.transitions,
-                     state.diverged};
-  EpisodeRunner runner{model, options, result.value, result, state.rng};
+  EpisodeRunner runner{model, options, state};
   bool stop = state.diverged;
   while (!stop && state.episodes_done < options.trajectories) {
     const int steps = runner.run();
-    result.episode_steps.push_back(steps < 0 ? 0 : steps);
+    state.episode_steps.push_back(steps < 0 ? 0 : steps);
     ++state.episodes_done;
     stop = steps < 0;
-    // Hand the state back before the callback so it can be saved as it is.
-    state.value = result.value;
-    state.episode_steps = result.episode_steps;
-    state.transitions = result.transitions;
-    state.diverged = result.diverged;
     if (after_episode && !after_episode(TrainProgress{state.episodes_done, options.trajectories,
-                                                      steps < 0 ? 0 : steps, result.transitions},
+                                                      steps < 0 ? 0 : steps, state.transitions},
                                         state))
       return;
   }
-  state.value = std::move(result.value);
-  state.episode_steps = std::move(result.episode_steps);
-  state.transitions = result.transitions;
-  state.diverged = result.diverged;
 }
 
 TrainResult train_td0(const StepModel& model, const TrainOptions& options, ValueFunction initial,

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -42,6 +43,8 @@ class TraversabilityGrid {
   double valid_fraction(const Eigen::Vector2d& p_W) const;
 
  private:
+  std::optional<std::size_t> index_of(const Eigen::Vector2d& p_W) const;  ///< none off the grid
+
   GridGeometry geometry_{};
   std::vector<float> fraction_, cost_;
 };

@@ -52,6 +52,9 @@ class Terrain {
   Terrain(const Terrain&) = delete;
   Terrain& operator=(const Terrain&) = delete;
 
+  /// Reads a .bt or .ot file, or voxelises an IHMC height map (.json).
+  /// @throws Error as load() or read_ihmc_heightmap() do.
+  static Terrain load_any(const std::string& path);
   /// Reads a .bt or .ot file. @throws Error naming the file when it is
   /// missing, empty, damaged or not an occupancy octree (never half-loaded).
   static Terrain load(const std::string& path);
