@@ -294,6 +294,9 @@ HeightGrid Terrain::heights(const SampleOptions& options) const {
 
   // Every occupied leaf becomes a z-span in each column whose centre it covers
   // (or in the one column holding it, when a leaf is smaller than a cell).
+  // OctoMap gives leaf centres as floats (about 1e-7 relative error): a
+  // column centre on a leaf boundary must not fall between the two leaves.
+  constexpr double kEps = 1e-4;  // in cells
   std::vector<Span> spans;
   spans.reserve(tree.getNumLeafNodes());
   for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) {
@@ -304,13 +307,18 @@ HeightGrid Terrain::heights(const SampleOptions& options) const {
     const double half = 0.5 * size / cell;
     int i0, i1, j0, j1;
     if (size < cell) {
-      i0 = i1 = static_cast<int>(std::floor(u));
-      j0 = j1 = static_cast<int>(std::floor(v));
+      // Every column the leaf overlaps: a column wider than the voxels may
+      // hold no voxel centre of a layer when the two grids do not align.
+      i0 = static_cast<int>(std::floor(u - half + kEps));
+      i1 = static_cast<int>(std::ceil(u + half - kEps)) - 1;
+      j0 = static_cast<int>(std::floor(v - half + kEps));
+      j1 = static_cast<int>(std::ceil(v + half - kEps)) - 1;
     } else {
-      i0 = static_cast<int>(std::ceil(u - half - 0.5 - 1e-9));
-      i1 = static_cast<int>(std::ceil(u + half - 0.5 - 1e-9)) - 1;
-      j0 = static_cast<int>(std::ceil(v - half - 0.5 - 1e-9));
-      j1 = static_cast<int>(std::ceil(v + half - 0.5 - 1e-9)) - 1;
+      // A column centre on the boundary of two leaves belongs to both.
+      i0 = static_cast<int>(std::ceil(u - half - 0.5 - kEps));
+      i1 = static_cast<int>(std::ceil(u + half - 0.5 + kEps)) - 1;
+      j0 = static_cast<int>(std::ceil(v - half - 0.5 - kEps));
+      j1 = static_cast<int>(std::ceil(v + half - 0.5 + kEps)) - 1;
     }
     i0 = std::max(i0, 0);
     j0 = std::max(j0, 0);

@@ -66,6 +66,34 @@ TEST(Terrain, HeightmapOctreeAndFootholdsAgreeWithinOneVoxel) {
   }
 }
 
+// Regression: sampled at 4 cm, a 3 cm octree lost its top layer on every
+// third row (column centres on pruned-leaf boundaries fell between the two
+// leaves, whose centres OctoMap gives as floats), and the IHMC ramp's start
+// became untraversable.
+TEST(Terrain, ACellThatIsNotAMultipleOfTheResolutionKeepsEverySurface) {
+  HeightGrid g;
+  g.geometry.origin_W = {-0.39, -2.91};
+  g.geometry.cell_m = 0.03;
+  g.geometry.nx = 100;
+  g.geometry.ny = 100;
+  g.height_m.assign(g.geometry.cell_count(), -0.18F);
+  const Terrain t = Terrain::from_heights(g);
+  for (double cell : {0.04, 0.05, 0.07}) {
+    SampleOptions o;
+    o.cell_m = cell;
+    const HeightGrid h = t.heights(o);
+    int wrong = 0, supported = 0;
+    for (int j = 1; j + 1 < h.geometry.ny; ++j)
+      for (int i = 1; i + 1 < h.geometry.nx; ++i) {
+        if (std::isnan(h.at(i, j))) continue;
+        ++supported;
+        wrong += std::abs(h.at(i, j) + 0.18F) > 1e-4F;
+      }
+    EXPECT_GT(supported, 0) << cell;
+    EXPECT_EQ(wrong, 0) << cell;
+  }
+}
+
 TEST(Terrain, BinaryAndFullFilesRoundTrip) {
   const TempDir dir;
   const Terrain t = Terrain::from_heights(bump(0.04));
