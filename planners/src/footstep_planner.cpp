@@ -21,6 +21,10 @@ namespace {
 constexpr NameTable<PlanStatus, 6> kStatuses{
     "plan status",
     {"success", "fell", "stuck", "no_body_path", "invalid_request", "budget_exhausted"}};
+constexpr NameTable<FailureCause, 11> kCauses{
+    "failure cause",
+    {"none", "invalid_request", "goal_blocked", "start_blocked", "no_body_path", "unstable_start",
+     "no_reachable_foothold", "margin_below_zero", "no_progress", "step_budget", "time_budget"}};
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) {
@@ -31,6 +35,8 @@ double since(Clock::time_point t0) {
 
 std::string_view to_string(PlanStatus status) { return kStatuses.name(status); }
 PlanStatus plan_status_from_string(std::string_view name) { return kStatuses.parse(name); }
+std::string_view to_string(FailureCause cause) { return kCauses.name(cause); }
+FailureCause failure_cause_from_string(std::string_view name) { return kCauses.parse(name); }
 
 // ---- traversability ----------------------------------------------------------
 
@@ -166,6 +172,7 @@ std::string check_request(const PlanRequest& q) {
     return "the goal tolerance must be positive and finite";
   if (q.max_steps <= 0) return "the step budget must be positive";
   if (!(q.max_time_s > 0.0) || std::isnan(q.max_time_s)) return "the time budget must be positive";
+  if (q.max_steps_without_progress < 0) return "max_steps_without_progress must be ≥ 0";
   const GridGeometry& g = q.map->geometry();
   const auto on_map = [&](double x, double y) {
     return x >= g.origin_W.x() && y >= g.origin_W.y() && x < g.max_W().x() && y < g.max_W().y();
@@ -206,6 +213,7 @@ PlanResult FootstepPlanner::plan(const PlanRequest& q) const {
     const Eigen::Vector2d start_xy = q.start.head<2>();
     if (!grid.traversable(q.goal)) {
       r.status = PlanStatus::kInvalidRequest;
+      r.cause = FailureCause::kGoalBlocked;
       r.message = "the goal lies in an obstacle or on ground the body cannot stand on";
       r.timings.total_s = since(t0);
       return r;
@@ -218,6 +226,7 @@ PlanResult FootstepPlanner::plan(const PlanRequest& q) const {
     r.timings.body_path_s = path.seconds;
     if (!path.found) {
       r.status = PlanStatus::kNoBodyPath;
+      r.cause = FailureCause::kNoBodyPath;
       r.message = path.message;
       r.timings.total_s = since(t0);
       return r;
@@ -246,6 +255,7 @@ PlanResult FootstepPlanner::plan(const PlanRequest& q) const {
       start = model.start(start_xy, q.start.z());
     } catch (const Error& e) {
       r.status = PlanStatus::kInvalidRequest;
+      r.cause = FailureCause::kStartBlocked;
       r.message = e.what();
       r.timings.total_s = since(t0);
       return r;
@@ -256,6 +266,7 @@ PlanResult FootstepPlanner::plan(const PlanRequest& q) const {
     record_state(s, r);
     if (start.outcome == StepOutcome::kFall) {
       r.status = PlanStatus::kFell;
+      r.cause = FailureCause::kUnstableStart;
       r.message = "the start stance is not stable";
       r.timings.total_s = since(t0);
       return r;
@@ -263,28 +274,45 @@ PlanResult FootstepPlanner::plan(const PlanRequest& q) const {
     Rng rng(q.seed);
     const PolicyOptions policy{};
     r.status = PlanStatus::kBudgetExhausted;
+    r.cause = FailureCause::kStepBudget;
     r.message = "the step budget ran out";
+    // Progress is the arclength along the body path: a U-turn moves away
+    // from the goal while it follows its arc.
+    double best_progress = model.path().project(s.stance.body.p_WB.head<2>()).arclength_m;
+    int best_step = 0;
     while (true) {
       if ((s.stance.body.p_WB.head<2>() - q.goal).norm() <= q.goal_tolerance_m) {
         r.status = PlanStatus::kSuccess;
+        r.cause = FailureCause::kNone;
         r.message = "reached the goal";
         break;
       }
       if (r.steps >= q.max_steps) break;
       if (since(t0) > q.max_time_s) {
+        r.cause = FailureCause::kTimeBudget;
         r.message = "the time budget ran out";
+        break;
+      }
+      if (q.max_steps_without_progress > 0 && r.steps - best_step >= q.max_steps_without_progress) {
+        r.status = PlanStatus::kStuck;
+        r.cause = FailureCause::kNoProgress;
+        r.message = "no progress along the body path in " +
+                    std::to_string(q.max_steps_without_progress) + " steps (step " +
+                    std::to_string(r.steps) + ")";
         break;
       }
       const Leg leg = s.stance.next_leg;
       const Choice c = choose_action(model, s, scorer, policy, rng, chosen, scratch);
       if (c.action < 0) {
         r.status = PlanStatus::kStuck;
+        r.cause = FailureCause::kNoReachableFoothold;
         r.message = "no reachable foothold for " + std::string(to_string(leg)) + " at step " +
                     std::to_string(r.steps + 1);
         break;
       }
       if (chosen.outcome == StepOutcome::kFall) {
         r.status = PlanStatus::kFell;
+        r.cause = FailureCause::kMarginBelowZero;
         r.message = "margin below zero at step " + std::to_string(r.steps + 1);
         break;
       }
@@ -294,6 +322,11 @@ PlanResult FootstepPlanner::plan(const PlanRequest& q) const {
       r.footsteps.push_back(
           {leg, s.stance.foot(leg), normal_at(*q.map, s.stance.foot(leg)), r.steps});
       record_state(s, r);
+      const double progress = model.path().project(s.stance.body.p_WB.head<2>()).arclength_m;
+      if (progress > best_progress + 0.01) {
+        best_progress = progress;
+        best_step = r.steps;
+      }
     }
     r.distance_to_goal_m = (s.stance.body.p_WB.head<2>() - q.goal).norm();
     r.timings.footsteps_s = since(t_steps);
@@ -320,6 +353,7 @@ std::string plan_to_json(const PlanResult& p, const PlanRequest& q) {
   const json j = {{"format", "footfall.plan"},
                   {"version", 1},
                   {"status", std::string(to_string(p.status))},
+                  {"cause", std::string(to_string(p.cause))},
                   {"message", p.message},
                   {"frame_id", "map"},
                   {"request",

@@ -93,6 +93,25 @@ std::string_view to_string(PlanStatus status);
 /// @throws Error for an unknown name.
 PlanStatus plan_status_from_string(std::string_view name);
 
+/// Why a plan did not succeed: finer than the status (kStuck has two causes,
+/// kBudgetExhausted two budgets).
+enum class FailureCause : std::uint8_t {
+  kNone,                 ///< "none": success
+  kInvalidRequest,       ///< "invalid_request": malformed (NaN, off the map, bad budgets)
+  kGoalBlocked,          ///< "goal_blocked": the body cannot stand at the goal
+  kStartBlocked,         ///< "start_blocked": a start foot has no valid foothold
+  kNoBodyPath,           ///< "no_body_path"
+  kUnstableStart,        ///< "unstable_start": the start stance has a negative margin
+  kNoReachableFoothold,  ///< "no_reachable_foothold": every action of the leg is masked
+  kMarginBelowZero,      ///< "margin_below_zero": the best step falls
+  kNoProgress,           ///< "no_progress": stuck, moving but not along the body path
+  kStepBudget,           ///< "step_budget": the step budget ran out
+  kTimeBudget,           ///< "time_budget": the time budget ran out
+};
+std::string_view to_string(FailureCause cause);
+/// @throws Error for an unknown name.
+FailureCause failure_cause_from_string(std::string_view name);
+
 /// A foot placement in the world frame `map` (REP-103).
 struct Footstep {
   Leg leg{Leg::kLF};
@@ -114,6 +133,9 @@ struct PlanRequest {
   RewardOptions reward{.progress_per_m = kNavigationProgressReward};
   int max_steps{2000};
   double max_time_s{10.0};
+  /// Stop as kStuck (kNoProgress) when the body has not moved 1 cm further
+  /// along the body path in this many steps; 0 = never.
+  int max_steps_without_progress{300};
   std::uint64_t seed{1};
   BodyPathOptions body_path{};
 };
@@ -127,6 +149,7 @@ struct PlanTimings {
 
 struct PlanResult {
   PlanStatus status{PlanStatus::kInvalidRequest};
+  FailureCause cause{FailureCause::kInvalidRequest};
   std::string message;
   std::vector<Footstep> footsteps;         ///< in order; the first four are the start stance
   std::vector<Eigen::Vector3d> com_track;  ///< COM after the start and after each step
