@@ -32,11 +32,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 add_subdirectory(lib)
 add_subdirectory(terrain)
 add_subdirectory(planners)
+add_subdirectory(benchmarks)  # the suite library always; micro-benchmarks by option
 add_subdirectory(bindings)
-
-if(FOOTFALL_BUILD_BENCHMARKS)
-  add_subdirectory(benchmarks)
-endif()
 
 if(FOOTFALL_BUILD_TESTS)
   enable_testing()
@@ -47,21 +44,23 @@ endif()
 include(CMakePackageConfigHelpers)
 add_library(footfall_all INTERFACE)
 add_library(footfall::footfall ALIAS footfall_all)
-target_link_libraries(footfall_all INTERFACE footfall_core footfall_terrain footfall_planners)
+target_link_libraries(footfall_all INTERFACE footfall_core footfall_terrain footfall_planners
+                      footfall_bench)
 set_target_properties(footfall_core PROPERTIES EXPORT_NAME core)
 set_target_properties(footfall_terrain PROPERTIES EXPORT_NAME terrain)
 set_target_properties(footfall_planners PROPERTIES EXPORT_NAME planners)
+set_target_properties(footfall_bench PROPERTIES EXPORT_NAME bench)
 set_target_properties(footfall_all PROPERTIES EXPORT_NAME footfall)
 
 set(FOOTFALL_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/footfall)
-install(TARGETS footfall_core footfall_terrain footfall_planners footfall_all
+install(TARGETS footfall_core footfall_terrain footfall_planners footfall_bench footfall_all
         EXPORT footfallTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS footfall RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-foreach(component lib terrain planners)
+foreach(component lib terrain planners benchmarks/suite)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${component}/include/footfall
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()

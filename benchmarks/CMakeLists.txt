@@ -1,11 +1,32 @@
-# Google Benchmark micro-benchmarks: one target, `footfall_microbench`.
-find_package(benchmark REQUIRED)
+# footfall::bench — benchmark suites over terrain datasets (footfall bench):
+# suite manifests, the runner, runs.csv / summary.md / ompl.log / pictures,
+# and shard merging.
+find_package(nlohmann_json 3 REQUIRED)
 
-add_executable(footfall_microbench
-  core_benchmarks.cpp
-  terrain_benchmarks.cpp
-  planner_benchmarks.cpp
+add_library(footfall_bench SHARED
+  suite/src/suite.cpp
+  suite/src/outputs.cpp
+  suite/src/stats.cpp
 )
-target_link_libraries(footfall_microbench PRIVATE footfall::core footfall::terrain footfall::planners
-                      benchmark::benchmark_main
-                      footfall_warnings)
+add_library(footfall::bench ALIAS footfall_bench)
+set_target_properties(footfall_bench PROPERTIES OUTPUT_NAME footfall_bench
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+target_include_directories(footfall_bench PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/suite/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(footfall_bench
+  PUBLIC footfall::core footfall::terrain footfall::planners
+  PRIVATE nlohmann_json::nlohmann_json footfall_warnings)
+
+# Google Benchmark micro-benchmarks: one target, `footfall_microbench`.
+if(FOOTFALL_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(footfall_microbench
+    core_benchmarks.cpp
+    terrain_benchmarks.cpp
+    planner_benchmarks.cpp
+  )
+  target_link_libraries(footfall_microbench PRIVATE footfall::core footfall::terrain footfall::planners
+                        benchmark::benchmark_main
+                        footfall_warnings)
+endif()

@@ -48,6 +48,11 @@ target_link_libraries(footfall_planners_tests PRIVATE footfall::planners GTest::
                       footfall_warnings)
 gtest_discover_tests(footfall_planners_tests DISCOVERY_TIMEOUT 60)
 
+add_executable(footfall_bench_tests bench/suite_test.cpp)
+target_link_libraries(footfall_bench_tests PRIVATE footfall::bench footfall_test_support
+                      GTest::gtest_main footfall_warnings)
+gtest_discover_tests(footfall_bench_tests DISCOVERY_TIMEOUT 60)
+
 # The CLI end to end: exit codes, messages and outputs. Debian's python3 (with
 # pytest) is pinned because another python3 may come first on PATH.
 find_program(FOOTFALL_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)

@@ -4,6 +4,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_executable(footfall
   main.cpp
   args.cpp
+  bench_command.cpp
   interrupt.cpp
   progress.cpp
   model_options.cpp
@@ -16,6 +17,7 @@ add_executable(footfall
   walk_command.cpp
 )
 target_link_libraries(footfall PRIVATE footfall::core footfall::terrain footfall::planners
+                      footfall::bench
                       nlohmann_json::nlohmann_json footfall_warnings)
 set_target_properties(footfall PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 # Where `footfall plan --scorer learned` finds data/weights when neither

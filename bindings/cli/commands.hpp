@@ -10,5 +10,6 @@ int train_command(std::span<char* const> argv);
 int walk_command(std::span<char* const> argv);
 int terrain_command(std::span<char* const> argv);
 int plan_command(std::span<char* const> argv);
+int bench_command(std::span<char* const> argv);
 
 }  // namespace footfall::cli

@@ -27,6 +27,7 @@ constexpr const char* kUsage =
     "  walk     walk greedily with learned weights or a baseline scorer\n"
     "  terrain  generate, import, inspect and sample terrain (OctoMap .bt/.ot)\n"
     "  plan     plan footsteps to a goal on a terrain (OMPL body path + scorer)\n"
+    "  bench    run a benchmark suite (runs.csv, summary.md, ompl.log, pictures); merge shards\n"
     "\n"
     "  footfall <command> --help   explains every option of a command\n"
     "  footfall --version          prints the versions of footfall and its libraries\n";
@@ -52,8 +53,9 @@ int run(int argc, char** argv) {
   if (command == "walk") return footfall::cli::walk_command(rest);
   if (command == "terrain") return footfall::cli::terrain_command(rest);
   if (command == "plan") return footfall::cli::plan_command(rest);
+  if (command == "bench") return footfall::cli::bench_command(rest);
   throw footfall::Error("unknown command '" + command +
-                        "' (expected train, walk, terrain or plan; see --help)");
+                        "' (expected train, walk, terrain, plan or bench; see --help)");
 }
 
 }  // namespace

@@ -9,8 +9,10 @@
 
 namespace footfall::cli {
 
-/// data/weights/navigation.json: $FOOTFALL_DATA_DIR, else the installed
+/// A file under data/: in $FOOTFALL_DATA_DIR, else the installed
 /// share/footfall beside the tool, else the source tree's data/.
+std::string data_file(const std::string& relative);
+/// data/weights/navigation.json, found as data_file finds it.
 std::string default_weights_path();
 
 struct NavigationOptions {

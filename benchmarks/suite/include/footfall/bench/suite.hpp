@@ -1,0 +1,141 @@
+#pragma once
+/// @file
+/// Benchmark suites: a manifest of terrains, start–goal pairs, scorers, COM
+/// rules and seeds (`data/suites/*.json`, "footfall.suite" v1), expanded into
+/// runs that plan with the FootstepPlanner. Every run depends only on its own
+/// inputs, so the rows are the same for any thread count or shard split.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "footfall/planners/footstep_planner.hpp"
+#include "footfall/terrain/generators.hpp"
+#include "footfall/terrain/terrain.hpp"
+
+namespace footfall::bench {
+
+/// A scorer as the suite names it. `label` is unique in the suite and names
+/// the "planner" in OMPL's log; `type` is learned, hand, zero or random.
+struct ScorerSpec {
+  std::string label;
+  std::string type;
+  std::string weights_path;  ///< learned only; resolved against the suite's folder
+};
+
+struct StartGoal {
+  Eigen::Vector3d start{Eigen::Vector3d::Zero()};  ///< x, y [m], yaw [rad]
+  Eigen::Vector2d goal{Eigen::Vector2d::Zero()};
+};
+
+/// One terrain of the suite with its start–goal pairs.
+struct TerrainCase {
+  std::string name;  ///< unique in the suite
+  std::string kind;  ///< a generator kind, "scan", "ihmc", …
+  double difficulty{std::numeric_limits<double>::quiet_NaN()};  ///< NaN for real terrain
+  std::optional<terrain::GeneratorOptions> generator;           ///< generated, or …
+  std::string file;                                             ///< … read from this file
+  terrain::SampleOptions sample{};
+  std::string robot{"small"};
+  std::vector<StartGoal> pairs;
+};
+
+/// A suite, read and checked; paths resolved.
+struct Suite {
+  std::string name;
+  std::string description;
+  std::string path;  ///< the manifest file ("" when parsed from text)
+  std::string text;  ///< the manifest as read
+  std::vector<TerrainCase> terrains;
+  std::vector<ScorerSpec> scorers;
+  std::vector<ComRule> com_rules{ComRule::kIncentre};
+  std::vector<std::uint64_t> seeds{1};
+  std::string grid{"nav144"};
+  double goal_tolerance_m{0.15};
+  int max_steps{600};
+  double max_time_s{30.0};
+  int max_steps_without_progress{300};
+  /// The paired comparison in the summary: labels of two scorers, or empty.
+  std::optional<std::pair<std::string, std::string>> compare;
+
+  /// Runs in the full expansion: pairs × COM rules × seeds × scorers, summed over terrains.
+  std::size_t run_count() const;
+};
+
+/// Reads a suite manifest. Relative paths inside it (terrain files, terrain
+/// manifests, weights) are taken from the manifest's folder.
+/// @throws Error naming the file and the field that is wrong.
+Suite load_suite(const std::string& path);
+/// The same from text; `base_dir` resolves relative paths, `what` names it in errors.
+Suite parse_suite(const std::string& text, const std::string& base_dir, const std::string& what);
+
+/// One run's identity and outcome: a row of runs.csv.
+struct RunRow {
+  std::size_t run_id{0};  ///< position in the suite's full expansion
+  std::string suite, terrain, kind;
+  double difficulty{std::numeric_limits<double>::quiet_NaN()};
+  std::string robot;
+  int pair{0};
+  StartGoal start_goal{};
+  std::string scorer;
+  ComRule com_rule{ComRule::kIncentre};
+  std::uint64_t seed{1};
+  planners::PlanStatus status{planners::PlanStatus::kInvalidRequest};
+  planners::FailureCause cause{planners::FailureCause::kInvalidRequest};
+  int steps{0};
+  double distance_to_goal_m{std::numeric_limits<double>::quiet_NaN()};
+  double body_path_m{0.0};  ///< length of OMPL's body path
+  double walked_m{0.0};     ///< length of the COM track
+  double min_margin_m{std::numeric_limits<double>::quiet_NaN()};
+  double mean_margin_m{std::numeric_limits<double>::quiet_NaN()};
+  double time_total_s{0.0};      ///< timing: differs between runs
+  double time_per_step_ms{0.0};  ///< timing
+};
+
+/// `--shard K/N`: this process runs the runs whose id ≡ K−1 (mod N).
+struct Shard {
+  int index{1};  ///< 1 … count
+  int count{1};
+  bool contains(std::size_t run_id) const {
+    return static_cast<int>(run_id % static_cast<std::size_t>(count)) == index - 1;
+  }
+};
+/// "K/N" with 1 ≤ K ≤ N. @throws Error naming the text.
+Shard parse_shard(const std::string& text);
+
+struct BenchOptions {
+  int threads{1};
+  Shard shard{};
+  bool pictures{true};
+  /// Called after each run (serialised): runs done, runs in this shard.
+  std::function<void(int, int)> progress{};
+};
+
+/// A plan drawn over its terrain (one per terrain kind and compared scorer).
+struct Picture {
+  std::string file;  ///< e.g. plan_stairs_up_learned.png
+  std::string png;   ///< the PNG's bytes
+};
+
+struct BenchResult {
+  std::vector<RunRow> rows;  ///< in run-id order
+  std::vector<Picture> pictures;
+  double seconds{0.0};
+};
+
+/// Runs the suite's runs in `options.shard`. Terrains are read (or
+/// generated) and sampled once. Planning failures are rows, not throws.
+/// @throws Error for a terrain or weights file that cannot be read.
+BenchResult run_suite(const Suite& suite, const BenchOptions& options = {});
+
+/// Which run each picture shows: for every kind, the first pair of the
+/// hardest terrain of that kind, with each compared scorer (every scorer
+/// when the suite compares none), first COM rule and seed.
+std::vector<std::size_t> pictured_runs(const Suite& suite);
+
+}  // namespace footfall::bench

@@ -1,0 +1,813 @@
+// runs.csv, summary.md, ompl.log, bench.json and the plots; merging shards.
+
+#include "footfall/bench/outputs.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "footfall/bench/stats.hpp"
+#include "footfall/error.hpp"
+#include "footfall/io/atomic_file.hpp"
+#include "footfall/io/image.hpp"
+#include "footfall/versions.hpp"
+
+namespace footfall::bench {
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using planners::FailureCause;
+using planners::PlanStatus;
+
+constexpr std::array<std::string_view, 25> kColumns{"run_id",
+                                                    "suite",
+                                                    "terrain",
+                                                    "kind",
+                                                    "difficulty",
+                                                    "robot",
+                                                    "pair",
+                                                    "start_x",
+                                                    "start_y",
+                                                    "start_yaw",
+                                                    "goal_x",
+                                                    "goal_y",
+                                                    "scorer",
+                                                    "com_rule",
+                                                    "seed",
+                                                    "status",
+                                                    "cause",
+                                                    "steps",
+                                                    "distance_to_goal_m",
+                                                    "body_path_m",
+                                                    "walked_m",
+                                                    "min_margin_m",
+                                                    "mean_margin_m",
+                                                    "time_total_s",
+                                                    "time_per_step_ms"};
+constexpr std::array<std::string_view, 2> kTiming{"time_total_s", "time_per_step_ms"};
+
+std::string fmt(double v, const char* format) {
+  if (!std::isfinite(v)) return "";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+bool ok(const RunRow& r) { return r.status == PlanStatus::kSuccess; }
+
+/// Kinds and scorers in the order they first appear.
+std::vector<std::string> kinds_of(const std::vector<RunRow>& rows) {
+  std::vector<std::string> v;
+  for (const RunRow& r : rows)
+    if (std::find(v.begin(), v.end(), r.kind) == v.end()) v.push_back(r.kind);
+  return v;
+}
+
+std::vector<std::string> labels_of(const SuiteInfo& s) {
+  std::vector<std::string> v;
+  for (const ScorerSpec& k : s.scorers) v.push_back(k.label);
+  return v;
+}
+
+struct Cell {
+  int n{0}, successes{0};
+  std::vector<double> steps, min_margin, mean_margin, time_ms, per_step_ms;
+};
+
+/// Rows grouped by (kind, scorer); kind "all" collects every row.
+std::map<std::pair<std::string, std::string>, Cell> cells(const std::vector<RunRow>& rows) {
+  std::map<std::pair<std::string, std::string>, Cell> m;
+  for (const RunRow& r : rows)
+    for (const std::string& kind : {r.kind, std::string("all")}) {
+      Cell& c = m[{kind, r.scorer}];
+      ++c.n;
+      if (ok(r)) {
+        ++c.successes;
+        c.steps.push_back(r.steps);
+      }
+      if (r.steps > 0 && std::isfinite(r.min_margin_m)) {
+        c.min_margin.push_back(r.min_margin_m);
+        c.mean_margin.push_back(r.mean_margin_m);
+      }
+      c.time_ms.push_back(1e3 * r.time_total_s);
+      if (r.steps > 0) c.per_step_ms.push_back(r.time_per_step_ms);
+    }
+  return m;
+}
+
+std::string percent_ci(const Cell& c) {
+  const Interval i = wilson_interval(c.successes, c.n);
+  char buf[80];
+  std::snprintf(buf, sizeof buf, "%.0f %% [%.0f, %.0f]", c.n ? 100.0 * c.successes / c.n : 0.0,
+                100.0 * i.low, 100.0 * i.high);
+  return buf;
+}
+
+std::string or_dash(double v, const char* format) {
+  const std::string s = fmt(v, format);
+  return s.empty() ? "–" : s;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("cannot read '" + path + "'");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// ---- plots ---------------------------------------------------------------------
+
+constexpr std::array<io::Rgb, 8> kPalette{{{31, 119, 180},
+                                           {255, 127, 14},
+                                           {44, 160, 44},
+                                           {214, 39, 40},
+                                           {148, 103, 189},
+                                           {140, 86, 75},
+                                           {227, 119, 194},
+                                           {127, 127, 127}}};
+
+struct Bar {
+  double value, low, high;  ///< NaN value: no bar
+};
+
+/// A grouped bar chart: groups (kinds) × series (scorers), whiskers low–high.
+std::string bar_chart(const std::string& title, const std::string& y_label,
+                      const std::vector<std::string>& groups,
+                      const std::vector<std::string>& series,
+                      const std::vector<std::vector<Bar>>& bars, double y_min, double y_max,
+                      double tick) {
+  const int bar_w = 16, gap = 28, left = 60, right = 20, top = 40, plot_h = 260, bottom = 40;
+  const int group_w = std::max(static_cast<int>(series.size()) * bar_w + gap,
+                               io::Image::text_width(groups.empty() ? "" : groups[0]) + 8);
+  int widest = group_w;
+  for (const auto& g : groups) widest = std::max(widest, io::Image::text_width(g) + 8);
+  const int gw = widest;
+  const int legend_w = 160;
+  const int width = left + static_cast<int>(groups.size()) * gw + right + legend_w;
+  const int height = top + plot_h + bottom;
+  io::Image img(width, height);
+  const io::Rgb black{0, 0, 0}, grid{225, 225, 225};
+  const auto y_px = [&](double v) {
+    return top + plot_h - (std::clamp(v, y_min, y_max) - y_min) / (y_max - y_min) * plot_h;
+  };
+  img.text(left, 12, title, black);
+  for (double v = y_min; v <= y_max + 1e-9; v += tick) {
+    const double y = y_px(v);
+    img.line(left, y, left + static_cast<double>(groups.size()) * gw, y, grid);
+    const std::string t = fmt(v, "%g");
+    img.text(left - 6 - io::Image::text_width(t), static_cast<int>(y) - 3, t, black);
+  }
+  img.text(4, top - 16, y_label, black);
+  if (y_min < 0.0 && y_max > 0.0)
+    img.line(left, y_px(0.0), left + static_cast<double>(groups.size()) * gw, y_px(0.0), black);
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    const int x0 =
+        left + static_cast<int>(g) * gw + (gw - static_cast<int>(series.size()) * bar_w) / 2;
+    for (std::size_t k = 0; k < series.size(); ++k) {
+      const Bar& b = bars[g][k];
+      if (!std::isfinite(b.value)) continue;
+      const int x = x0 + static_cast<int>(k) * bar_w;
+      const double base = y_px(std::max(y_min, 0.0)), yv = y_px(b.value);
+      img.fill_rect(x + 1, static_cast<int>(std::min(base, yv)), x + bar_w - 1,
+                    static_cast<int>(std::max(base, yv)) + 1, kPalette[k % kPalette.size()]);
+      if (std::isfinite(b.low) && std::isfinite(b.high)) {
+        const double xc = x + 0.5 * bar_w;
+        img.line(xc, y_px(b.low), xc, y_px(b.high), black);
+        img.line(xc - 3, y_px(b.low), xc + 3, y_px(b.low), black);
+        img.line(xc - 3, y_px(b.high), xc + 3, y_px(b.high), black);
+      }
+    }
+    const int tx = left + static_cast<int>(g) * gw + (gw - io::Image::text_width(groups[g])) / 2;
+    img.text(tx, top + plot_h + 10, groups[g], black);
+  }
+  img.line(left, top, left, top + plot_h, black);
+  img.line(left, top + plot_h, left + static_cast<double>(groups.size()) * gw, top + plot_h, black);
+  const int lx = left + static_cast<int>(groups.size()) * gw + 20;
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const int ly = top + 4 + static_cast<int>(k) * 16;
+    img.fill_rect(lx, ly, lx + 10, ly + 10, kPalette[k % kPalette.size()]);
+    img.text(lx + 16, ly + 2, series[k], black);
+  }
+  return img.png_bytes();
+}
+
+// ---- CSV -----------------------------------------------------------------------
+
+std::vector<std::string> split(const std::string& line, char sep) {
+  std::vector<std::string> v;
+  std::string cur;
+  for (char c : line) {
+    if (c == sep) {
+      v.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  v.push_back(cur);
+  return v;
+}
+
+double parse_double(const std::string& s, const std::string& where) {
+  if (s.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(s, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != s.size() || !std::isfinite(v)) throw Error(where + ": '" + s + "' is not a number");
+  return v;
+}
+
+long long parse_int(const std::string& s, const std::string& where) {
+  std::size_t used = 0;
+  long long v = 0;
+  try {
+    v = std::stoll(s, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (s.empty() || used != s.size() || v < 0) throw Error(where + ": '" + s + "' is not a count");
+  return v;
+}
+
+}  // namespace
+
+SuiteInfo SuiteInfo::of(const Suite& s) {
+  return {s.name,      s.path,  s.text,      s.scorers,    s.compare,
+          s.com_rules, s.seeds, s.max_steps, s.max_time_s, s.run_count()};
+}
+
+std::span<const std::string_view> csv_columns() { return kColumns; }
+std::span<const std::string_view> timing_columns() { return kTiming; }
+
+std::string runs_csv(const std::vector<RunRow>& rows) {
+  std::string out;
+  for (std::size_t i = 0; i < kColumns.size(); ++i)
+    out += std::string(i ? "," : "") + std::string(kColumns[i]);
+  out += "\n";
+  for (const RunRow& r : rows) {
+    const std::vector<std::string> f{std::to_string(r.run_id),
+                                     r.suite,
+                                     r.terrain,
+                                     r.kind,
+                                     fmt(r.difficulty, "%.2f"),
+                                     r.robot,
+                                     std::to_string(r.pair),
+                                     fmt(r.start_goal.start.x(), "%.4f"),
+                                     fmt(r.start_goal.start.y(), "%.4f"),
+                                     fmt(r.start_goal.start.z(), "%.4f"),
+                                     fmt(r.start_goal.goal.x(), "%.4f"),
+                                     fmt(r.start_goal.goal.y(), "%.4f"),
+                                     r.scorer,
+                                     std::string(to_string(r.com_rule)),
+                                     std::to_string(r.seed),
+                                     std::string(planners::to_string(r.status)),
+                                     std::string(planners::to_string(r.cause)),
+                                     std::to_string(r.steps),
+                                     fmt(r.distance_to_goal_m, "%.4f"),
+                                     fmt(r.body_path_m, "%.4f"),
+                                     fmt(r.walked_m, "%.4f"),
+                                     fmt(r.min_margin_m, "%.6f"),
+                                     fmt(r.mean_margin_m, "%.6f"),
+                                     fmt(r.time_total_s, "%.6f"),
+                                     fmt(r.time_per_step_ms, "%.5f")};
+    for (std::size_t i = 0; i < f.size(); ++i) out += (i ? "," : "") + f[i];
+    out += "\n";
+  }
+  return out;
+}
+
+std::vector<RunRow> parse_runs_csv(const std::string& text, const std::string& what) {
+  std::istringstream in(text);
+  std::string line;
+  if (!std::getline(in, line)) throw Error(what + ": empty");
+  const auto header = split(line, ',');
+  if (header.size() != kColumns.size() ||
+      !std::equal(header.begin(), header.end(), kColumns.begin()))
+    throw Error(what + ": line 1: the header is not footfall's runs.csv header");
+  std::vector<RunRow> rows;
+  int n = 1;
+  while (std::getline(in, line)) {
+    ++n;
+    if (line.empty()) continue;
+    const auto f = split(line, ',');
+    const std::string where = what + ": line " + std::to_string(n);
+    if (f.size() != kColumns.size())
+      throw Error(where + ": " + std::to_string(f.size()) + " fields, expected " +
+                  std::to_string(kColumns.size()));
+    RunRow r;
+    try {
+      r.run_id = static_cast<std::size_t>(parse_int(f[0], where + ", run_id"));
+      r.suite = f[1];
+      r.terrain = f[2];
+      r.kind = f[3];
+      r.difficulty = parse_double(f[4], where + ", difficulty");
+      r.robot = f[5];
+      r.pair = static_cast<int>(parse_int(f[6], where + ", pair"));
+      r.start_goal.start = {parse_double(f[7], where + ", start_x"),
+                            parse_double(f[8], where + ", start_y"),
+                            parse_double(f[9], where + ", start_yaw")};
+      r.start_goal.goal = {parse_double(f[10], where + ", goal_x"),
+                           parse_double(f[11], where + ", goal_y")};
+      r.scorer = f[12];
+      r.com_rule = com_rule_from_string(f[13]);
+      r.seed = static_cast<std::uint64_t>(parse_int(f[14], where + ", seed"));
+      r.status = planners::plan_status_from_string(f[15]);
+      r.cause = planners::failure_cause_from_string(f[16]);
+      r.steps = static_cast<int>(parse_int(f[17], where + ", steps"));
+      r.distance_to_goal_m = parse_double(f[18], where + ", distance_to_goal_m");
+      r.body_path_m = parse_double(f[19], where + ", body_path_m");
+      r.walked_m = parse_double(f[20], where + ", walked_m");
+      r.min_margin_m = parse_double(f[21], where + ", min_margin_m");
+      r.mean_margin_m = parse_double(f[22], where + ", mean_margin_m");
+      r.time_total_s = parse_double(f[23], where + ", time_total_s");
+      r.time_per_step_ms = parse_double(f[24], where + ", time_per_step_ms");
+    } catch (const Error& e) {
+      const std::string m = e.what();
+      throw Error(m.rfind(what, 0) == 0 ? m : where + ": " + m);
+    }
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
+// ---- summary -------------------------------------------------------------------
+
+std::string success_table(const SuiteInfo& s, const std::vector<RunRow>& rows) {
+  const auto m = cells(rows);
+  const auto labels = labels_of(s);
+  std::string out = "| kind | runs per scorer |";
+  for (const auto& l : labels) out += " " + l + " |";
+  out += "\n|---|---|";
+  for (std::size_t k = 0; k < labels.size(); ++k) out += "---|";
+  out += "\n";
+  auto kinds = kinds_of(rows);
+  kinds.push_back("all");
+  for (const auto& kind : kinds) {
+    const bool all = kind == "all";
+    out += "| " + std::string(all ? "**all**" : kind) + " |";
+    int n = 0;
+    for (const auto& l : labels)
+      if (auto it = m.find({kind, l}); it != m.end()) n = std::max(n, it->second.n);
+    out.append(" ").append(std::to_string(n)).append(" |");
+    for (const auto& l : labels) {
+      const auto it = m.find({kind, l});
+      out.append(" ")
+          .append(it == m.end() ? std::string("–") : percent_ci(it->second))
+          .append(" |");
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string summary_markdown(const SuiteInfo& s, const std::vector<RunRow>& rows,
+                             const std::vector<std::string>& pictures, double seconds,
+                             int threads) {
+  const auto m = cells(rows);
+  const auto labels = labels_of(s);
+  auto kinds = kinds_of(rows);
+  std::ostringstream o;
+  o << "# Suite `" << s.name << "`: " << rows.size() << " runs\n\n";
+  o << "footfall " << footfall::version() << "; " << s.scorers.size() << " scorers";
+  if (!s.path.empty()) o << "; suite file `" << fs::path(s.path).filename().string() << "`";
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "; step budget %d; %.1f s on %d thread%s.\n\n", s.max_steps,
+                seconds, threads, threads == 1 ? "" : "s");
+  o << buf;
+  o << "## Success rate per terrain kind and scorer\n\n"
+       "Success: the COM ends within the goal tolerance. In brackets: the 95 % Wilson score "
+       "interval.\n\n"
+    << success_table(s, rows) << "\n";
+
+  o << "## Medians per kind and scorer\n\n"
+       "Steps: of the successful runs. Margins: the smallest and the mean margin of each run "
+       "that took a step [mm]. Time: planning time per run [ms] and per step [ms].\n\n"
+       "| kind | scorer | success | median steps | min margin | mean margin | time per run | "
+       "time per step |\n|---|---|---|---|---|---|---|---|\n";
+  kinds.push_back("all");
+  for (const auto& kind : kinds)
+    for (const auto& l : labels) {
+      const auto it = m.find({kind, l});
+      if (it == m.end()) continue;
+      const Cell& c = it->second;
+      o << "| " << kind << " | " << l << " | " << c.successes << "/" << c.n << " | "
+        << or_dash(median(c.steps), "%.0f") << " | " << or_dash(1e3 * median(c.min_margin), "%.1f")
+        << " | " << or_dash(1e3 * median(c.mean_margin), "%.1f") << " | "
+        << or_dash(median(c.time_ms), "%.1f") << " | " << or_dash(median(c.per_step_ms), "%.3f")
+        << " |\n";
+    }
+  o << "\n";
+
+  if (s.compare) {
+    const auto& [a, b] = *s.compare;
+    o << "## " << a << " − " << b << ", paired\n\n"
+      << "Runs are paired by terrain, start–goal pair, COM rule and seed. Success: the "
+         "difference in success rate [percentage points] with the exact McNemar test on the "
+         "pairs where one succeeded and the other did not. Margin: the median difference of the "
+         "mean margin where both succeeded [mm], with the sign test.\n\n"
+         "| kind | pairs | only "
+      << a << " | only " << b
+      << " | Δ success | McNemar p | both succeed | median Δ mean margin | sign test p |\n"
+         "|---|---|---|---|---|---|---|---|---|\n";
+    // key → (a row, b row)
+    std::map<std::tuple<std::string, int, int, std::uint64_t>,
+             std::pair<const RunRow*, const RunRow*>>
+        pairs;
+    for (const RunRow& r : rows) {
+      auto& p = pairs[{r.terrain, r.pair, static_cast<int>(r.com_rule), r.seed}];
+      if (r.scorer == a) p.first = &r;
+      if (r.scorer == b) p.second = &r;
+    }
+    for (const auto& kind : kinds) {
+      int n = 0, only_a = 0, only_b = 0, a_ok = 0, b_ok = 0, pos = 0, neg = 0;
+      std::vector<double> diff;
+      for (const auto& [key, p] : pairs) {
+        if (!p.first || !p.second) continue;
+        if (kind != "all" && p.first->kind != kind) continue;
+        ++n;
+        a_ok += ok(*p.first);
+        b_ok += ok(*p.second);
+        if (ok(*p.first) && !ok(*p.second)) ++only_a;
+        if (!ok(*p.first) && ok(*p.second)) ++only_b;
+        if (ok(*p.first) && ok(*p.second)) {
+          const double d = p.first->mean_margin_m - p.second->mean_margin_m;
+          diff.push_back(d);
+          pos += d > 0.0;
+          neg += d < 0.0;
+        }
+      }
+      if (n == 0) continue;
+      std::snprintf(buf, sizeof buf, "| %s | %d | %d | %d | %+.0f | %.3g | %zu | %s | %s |\n",
+                    kind == "all" ? "**all**" : kind.c_str(), n, only_a, only_b,
+                    100.0 * (a_ok - b_ok) / n, binomial_two_sided_p(only_a, only_a + only_b),
+                    diff.size(), or_dash(1e3 * median(diff), "%+.1f").c_str(),
+                    diff.empty() ? "–" : fmt(binomial_two_sided_p(pos, pos + neg), "%.3g").c_str());
+      o << buf;
+    }
+    o << "\n";
+  }
+
+  o << "## Why runs did not succeed\n\n| scorer |";
+  std::vector<FailureCause> causes;
+  for (int c = 1; c <= static_cast<int>(FailureCause::kTimeBudget); ++c)
+    causes.push_back(static_cast<FailureCause>(c));
+  for (FailureCause c : causes) o << " " << planners::to_string(c) << " |";
+  o << "\n|---|";
+  for (std::size_t c = 0; c < causes.size(); ++c) o << "---|";
+  o << "\n";
+  for (const auto& l : labels) {
+    o << "| " << l << " |";
+    for (FailureCause c : causes) {
+      int n = 0;
+      for (const RunRow& r : rows) n += r.scorer == l && r.cause == c;
+      o << " " << n << " |";
+    }
+    o << "\n";
+  }
+  o << "\nno_progress is the planner's \"stuck\" without a masked leg: the body did not move "
+       "1 cm further along its path in the suite's max_steps_without_progress steps.\n\n";
+
+  o << "## Pictures\n\n![success rate](success.png)\n\n![min margin](margin.png)\n\n";
+  for (const std::string& p : pictures) o << "![" << p << "](" << p << ")\n";
+  o << "\nThe plans show terrain height (colour), the body path (white), footsteps per leg "
+       "(LF red, RF blue, LH orange, RH cyan), the COM track (black) and every tenth support "
+       "triangle (grey).\n";
+  return o.str();
+}
+
+// ---- OMPL's benchmark log --------------------------------------------------------
+
+std::string ompl_log(const SuiteInfo& s, const std::vector<RunRow>& rows, double seconds) {
+  std::ostringstream o;
+  char host[256] = "unknown";
+  if (::gethostname(host, sizeof host - 1) != 0) std::snprintf(host, sizeof host, "unknown");
+  host[sizeof host - 1] = '\0';
+  const std::time_t now = std::time(nullptr);
+  char date[64];
+  std::strftime(date, sizeof date, "%Y-%m-%d %H:%M:%S", std::gmtime(&now));
+  const auto kinds = kinds_of(rows);
+  std::vector<std::string> terrains;
+  for (const RunRow& r : rows)
+    if (std::find(terrains.begin(), terrains.end(), r.terrain) == terrains.end())
+      terrains.push_back(r.terrain);
+
+  o << "footfall version " << footfall::version() << "\n";
+  o << "Experiment " << s.name << "\n";
+  o << "3 experiment properties\n";
+  o << "suite_runs INTEGER = " << s.total_runs << "\n";
+  o << "terrains INTEGER = " << terrains.size() << "\n";
+  o << "max_steps INTEGER = " << s.max_steps << "\n";
+  o << "Running on " << host << "\n";
+  o << "Starting at " << date << "\n";
+  o << "<<<|\n" << s.text << (s.text.empty() || s.text.back() != '\n' ? "\n" : "") << "|>>>\n";
+  o << "<<<|\n";
+  std::ifstream cpu("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(cpu, line))
+    if (line.rfind("model name", 0) == 0) {
+      o << line << "\n";
+      break;
+    }
+  o << "|>>>\n";
+  o << (s.seeds.empty() ? 0 : s.seeds.front()) << " is the random seed\n";
+  o << s.max_time_s << " seconds per run\n";
+  o << "0 MB per run\n";
+  // Runs per planner: the same for every planner in a complete suite.
+  std::map<std::string, int> per_planner;
+  const bool many_com = s.com_rules.size() > 1;
+  const auto planner_of = [&](const RunRow& r) {
+    return many_com ? r.scorer + "_" + std::string(to_string(r.com_rule)) : r.scorer;
+  };
+  for (const RunRow& r : rows) ++per_planner[planner_of(r)];
+  o << (per_planner.empty() ? 0 : per_planner.begin()->second) << " runs per planner\n";
+  o << seconds << " seconds spent to collect the data\n";
+  o << "3 enum types\n";
+  o << "status";
+  for (int k = 0; k <= static_cast<int>(PlanStatus::kBudgetExhausted); ++k)
+    o << "|" << planners::to_string(static_cast<PlanStatus>(k));
+  o << "\ncause";
+  for (int k = 0; k <= static_cast<int>(FailureCause::kTimeBudget); ++k)
+    o << "|" << planners::to_string(static_cast<FailureCause>(k));
+  o << "\nkind";
+  for (const auto& k : kinds) o << "|" << k;
+  o << "\n";
+
+  std::vector<std::string> planners;
+  for (const ScorerSpec& sc : s.scorers)
+    for (ComRule c : s.com_rules)
+      planners.push_back(many_com ? sc.label + "_" + std::string(to_string(c)) : sc.label);
+  o << planners.size() << " planners\n";
+  const auto value = [](double v) {
+    return std::isfinite(v) ? fmt(v, "%.9g") : std::string("nan");
+  };
+  for (const std::string& name : planners) {
+    const ScorerSpec* spec = nullptr;
+    for (const ScorerSpec& sc : s.scorers)
+      if (name == sc.label || name.rfind(sc.label + "_", 0) == 0) spec = &sc;
+    o << name << "\n";
+    o << "2 common properties\n";
+    o << "scorer.type = " << (spec ? spec->type : "") << "\n";
+    o << "scorer.weights = "
+      << (spec && !spec->weights_path.empty() ? fs::path(spec->weights_path).filename().string()
+                                              : "none")
+      << "\n";
+    o << "17 properties for each run\n"
+         "run_id INTEGER\nterrain VARCHAR(128)\nkind ENUM\ndifficulty REAL\npair INTEGER\n"
+         "seed INTEGER\ntime REAL\nsolved BOOLEAN\nstatus ENUM\ncause ENUM\nsteps INTEGER\n"
+         "distance_to_goal REAL\nbody_path_length REAL\nsolution_length REAL\nmin_margin REAL\n"
+         "mean_margin REAL\ntime_per_step REAL\n";
+    std::vector<const RunRow*> mine;
+    for (const RunRow& r : rows)
+      if (planner_of(r) == name) mine.push_back(&r);
+    o << mine.size() << " runs\n";
+    for (const RunRow* r : mine) {
+      const auto kind_index = std::find(kinds.begin(), kinds.end(), r->kind) - kinds.begin();
+      o << r->run_id << "; " << r->terrain << "; " << kind_index << "; " << value(r->difficulty)
+        << "; " << r->pair << "; " << r->seed << "; " << value(r->time_total_s) << "; "
+        << (ok(*r) ? 1 : 0) << "; " << static_cast<int>(r->status) << "; "
+        << static_cast<int>(r->cause) << "; " << r->steps << "; " << value(r->distance_to_goal_m)
+        << "; " << value(r->body_path_m) << "; " << value(r->walked_m) << "; "
+        << value(r->min_margin_m) << "; " << value(r->mean_margin_m) << "; "
+        << value(r->time_per_step_ms) << "; \n";
+    }
+    o << ".\n";
+  }
+  return o.str();
+}
+
+// ---- plots -----------------------------------------------------------------------
+
+std::string success_plot_png(const SuiteInfo& s, const std::vector<RunRow>& rows) {
+  const auto m = cells(rows);
+  auto kinds = kinds_of(rows);
+  kinds.push_back("all");
+  const auto labels = labels_of(s);
+  std::vector<std::vector<Bar>> bars;
+  for (const auto& kind : kinds) {
+    bars.emplace_back();
+    for (const auto& l : labels) {
+      const auto it = m.find({kind, l});
+      if (it == m.end() || it->second.n == 0) {
+        bars.back().push_back({std::nan(""), 0, 0});
+        continue;
+      }
+      const Interval i = wilson_interval(it->second.successes, it->second.n);
+      bars.back().push_back(
+          {100.0 * it->second.successes / it->second.n, 100.0 * i.low, 100.0 * i.high});
+    }
+  }
+  return bar_chart("success rate per kind and scorer (95 % Wilson interval), suite " + s.name,
+                   "success %", kinds, labels, bars, 0.0, 100.0, 25.0);
+}
+
+std::string margin_plot_png(const SuiteInfo& s, const std::vector<RunRow>& rows) {
+  const auto m = cells(rows);
+  auto kinds = kinds_of(rows);
+  kinds.push_back("all");
+  const auto labels = labels_of(s);
+  std::vector<std::vector<Bar>> bars;
+  double lo = 0.0, hi = 10.0;
+  for (const auto& kind : kinds) {
+    bars.emplace_back();
+    for (const auto& l : labels) {
+      const auto it = m.find({kind, l});
+      if (it == m.end() || it->second.min_margin.empty()) {
+        bars.back().push_back({std::nan(""), 0, 0});
+        continue;
+      }
+      const auto& v = it->second.min_margin;
+      const Bar b{1e3 * median(v), 1e3 * quantile(v, 0.25), 1e3 * quantile(v, 0.75)};
+      lo = std::min(lo, b.low);
+      hi = std::max(hi, b.high);
+      bars.back().push_back(b);
+    }
+  }
+  const double tick = hi - lo > 100 ? 25.0 : 10.0;
+  lo = std::floor(lo / tick) * tick;
+  hi = std::ceil(hi / tick) * tick;
+  return bar_chart("min margin per run [mm]: median and quartiles, suite " + s.name, "margin mm",
+                   kinds, labels, bars, lo, hi, tick);
+}
+
+// ---- writing and merging -----------------------------------------------------------
+
+namespace {
+
+json info_json(const SuiteInfo& s, const Shard& shard, int threads, double seconds,
+               std::size_t rows, const std::vector<std::string>& pictures) {
+  json scorers = json::array();
+  for (const ScorerSpec& k : s.scorers)
+    scorers.push_back({{"name", k.label}, {"type", k.type}, {"weights", k.weights_path}});
+  json com = json::array();
+  for (ComRule c : s.com_rules) com.push_back(std::string(to_string(c)));
+  return {{"format", "footfall.bench"},
+          {"version", 1},
+          {"footfall_version", std::string(footfall::version())},
+          {"suite", s.name},
+          {"suite_file", s.path},
+          {"suite_text", s.text},
+          {"scorers", scorers},
+          {"compare", s.compare ? json::array({s.compare->first, s.compare->second}) : json()},
+          {"com_rules", com},
+          {"seeds", s.seeds},
+          {"max_steps", s.max_steps},
+          {"max_time_s", s.max_time_s},
+          {"total_runs", s.total_runs},
+          {"shard", {shard.index, shard.count}},
+          {"threads", threads},
+          {"seconds", seconds},
+          {"runs", rows},
+          {"pictures", pictures}};
+}
+
+void write_all(const std::string& dir, const SuiteInfo& s, const std::vector<RunRow>& in_rows,
+               const std::vector<std::string>& pictures, const Shard& shard, int threads,
+               double seconds) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw Error("output folder '" + dir + "': " + ec.message());
+  const std::string csv = runs_csv(in_rows);
+  // Everything else is computed from the rows as runs.csv holds them, so a
+  // merge of shards writes what one unsharded run writes.
+  const std::vector<RunRow> rows = parse_runs_csv(csv, "runs.csv");
+  const fs::path d(dir);
+  io::write_file_atomic((d / "runs.csv").string(), csv);
+  io::write_file_atomic((d / "summary.md").string(),
+                        summary_markdown(s, rows, pictures, seconds, threads));
+  io::write_file_atomic((d / "ompl.log").string(), ompl_log(s, rows, seconds));
+  io::write_file_atomic((d / "success.png").string(), success_plot_png(s, rows));
+  io::write_file_atomic((d / "margin.png").string(), margin_plot_png(s, rows));
+  io::write_file_atomic(
+      (d / "bench.json").string(),
+      info_json(s, shard, threads, seconds, rows.size(), pictures).dump(1) + "\n");
+}
+
+}  // namespace
+
+void write_outputs(const std::string& dir, const SuiteInfo& s, const BenchResult& r,
+                   const Shard& shard, int threads) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw Error("output folder '" + dir + "': " + ec.message());
+  std::vector<std::string> pictures;
+  for (const Picture& p : r.pictures) {
+    io::write_file_atomic((fs::path(dir) / p.file).string(), p.png);
+    pictures.push_back(p.file);
+  }
+  std::sort(pictures.begin(), pictures.end());  // as a merge lists them
+  write_all(dir, s, r.rows, pictures, shard, threads, r.seconds);
+}
+
+void merge_outputs(const std::vector<std::string>& dirs, const std::string& out_dir) {
+  if (dirs.empty()) throw Error("bench merge: no shard folders given");
+  SuiteInfo s;
+  std::vector<RunRow> rows;
+  std::vector<std::pair<std::string, std::string>> pictures;  // (folder, file)
+  std::set<int> shards;
+  int count = 0, threads = 0;
+  double seconds = 0.0;
+  std::string first;
+  for (const std::string& dir : dirs) {
+    const std::string info_path = (fs::path(dir) / "bench.json").string();
+    json j;
+    try {
+      j = json::parse(read_file(info_path));
+    } catch (const json::exception& e) {
+      throw Error("bench merge: '" + info_path + "' is not valid JSON (" + e.what() + ")");
+    } catch (const Error&) {
+      throw Error("bench merge: '" + dir + "' holds no bench.json (not a bench output folder)");
+    }
+    try {
+      if (j.at("format") != "footfall.bench" || j.at("version") != 1)
+        throw Error("not a footfall.bench v1 file");
+      const std::string text = j.at("suite_text").get<std::string>();
+      const int index = j.at("shard")[0].get<int>(), n = j.at("shard")[1].get<int>();
+      if (first.empty()) {
+        first = dir;
+        s.name = j.at("suite").get<std::string>();
+        s.path = j.at("suite_file").get<std::string>();
+        s.text = text;
+        for (const auto& k : j.at("scorers"))
+          s.scorers.push_back({k.at("name").get<std::string>(), k.at("type").get<std::string>(),
+                               k.at("weights").get<std::string>()});
+        if (!j.at("compare").is_null())
+          s.compare = std::make_pair(j.at("compare")[0].get<std::string>(),
+                                     j.at("compare")[1].get<std::string>());
+        for (const auto& c : j.at("com_rules"))
+          s.com_rules.push_back(com_rule_from_string(c.get<std::string>()));
+        s.seeds = j.at("seeds").get<std::vector<std::uint64_t>>();
+        s.max_steps = j.at("max_steps").get<int>();
+        s.max_time_s = j.at("max_time_s").get<double>();
+        s.total_runs = j.at("total_runs").get<std::size_t>();
+        count = n;
+      } else if (text != s.text || j.at("suite").get<std::string>() != s.name) {
+        throw Error("comes from another suite than '" + first + "'");
+      } else if (n != count) {
+        throw Error("is shard " + std::to_string(index) + "/" + std::to_string(n) + ", but '" +
+                    first + "' is one of " + std::to_string(count));
+      }
+      if (!shards.insert(index).second)
+        throw Error("shard " + std::to_string(index) + "/" + std::to_string(n) + " is given twice");
+      threads = std::max(threads, j.at("threads").get<int>());
+      seconds += j.at("seconds").get<double>();
+      for (const auto& p : j.at("pictures")) pictures.emplace_back(dir, p.get<std::string>());
+    } catch (const json::exception& e) {
+      throw Error("bench merge: '" + info_path + "': missing or malformed field (" + e.what() +
+                  ")");
+    } catch (const Error& e) {
+      const std::string m = e.what();
+      throw Error(m.rfind("bench merge", 0) == 0 ? m : "bench merge: '" + dir + "' " + m);
+    }
+    const std::string csv_path = (fs::path(dir) / "runs.csv").string();
+    auto part = parse_runs_csv(read_file(csv_path), csv_path);
+    rows.insert(rows.end(), std::make_move_iterator(part.begin()),
+                std::make_move_iterator(part.end()));
+  }
+  if (static_cast<int>(shards.size()) != count)
+    throw Error("bench merge: " + std::to_string(shards.size()) + " of " + std::to_string(count) +
+                " shards given");
+  std::sort(rows.begin(), rows.end(),
+            [](const RunRow& a, const RunRow& b) { return a.run_id < b.run_id; });
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    if (rows[i].run_id != i)
+      throw Error("bench merge: run " + std::to_string(i) +
+                  (i < rows.size() && rows[i].run_id < i ? " appears twice" : " is missing"));
+  if (rows.size() != s.total_runs)
+    throw Error("bench merge: " + std::to_string(rows.size()) + " runs, the suite has " +
+                std::to_string(s.total_runs));
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) throw Error("output folder '" + out_dir + "': " + ec.message());
+  std::sort(pictures.begin(), pictures.end(),
+            [](const auto& a, const auto& b) { return a.second < b.second; });
+  std::vector<std::string> files;
+  std::map<std::string, std::string> by_file;
+  for (const auto& [dir, file] : pictures) by_file[file] = dir;
+  for (const auto& [file, dir] : by_file) {
+    io::write_file_atomic((fs::path(out_dir) / file).string(),
+                          read_file((fs::path(dir) / file).string()));
+    files.push_back(file);
+  }
+  // The pictures in run order, as an unsharded run lists them.
+  write_all(out_dir, s, rows, files, Shard{1, 1}, threads, seconds);
+}
+
+}  // namespace footfall::bench

@@ -1,0 +1,646 @@
+// Suite manifests and the runner.
+
+#include "footfall/bench/suite.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "footfall/error.hpp"
+#include "footfall/learning/weights_io.hpp"
+#include "footfall/model/rng.hpp"
+#include "footfall/model/robot_model.hpp"
+#include "footfall/parallel.hpp"
+
+namespace footfall::bench {
+
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+/// Errors say which file and which field.
+struct Where {
+  std::string what;
+  [[noreturn]] void fail(const std::string& field, const std::string& message) const {
+    throw Error(what + ": " + field + ": " + message);
+  }
+};
+
+/// Names become CSV fields and OMPL log values: keep them plain.
+void check_name(const Where& w, const std::string& field, const std::string& name) {
+  if (name.empty() || name.size() > 128) w.fail(field, "must be 1 to 128 characters");
+  for (char c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.'))
+      w.fail(field, "'" + name + "' may hold only letters, digits, '_', '-' and '.'");
+}
+
+const json& member(const Where& w, const json& j, const std::string& field, const char* key) {
+  if (!j.is_object() || !j.contains(key)) w.fail(field, std::string("needs '") + key + "'");
+  return j.at(key);
+}
+
+double number(const Where& w, const json& j, const std::string& field, double lo, double hi) {
+  if (!j.is_number()) w.fail(field, "must be a number");
+  const double v = j.get<double>();
+  if (!std::isfinite(v) || v < lo || v > hi)
+    w.fail(field,
+           "must be a finite number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return v;
+}
+
+long long integer(const Where& w, const json& j, const std::string& field, long long lo,
+                  long long hi) {
+  if (!j.is_number_integer() && !j.is_number_unsigned()) w.fail(field, "must be an integer");
+  const long long v = j.is_number_unsigned()
+                          ? static_cast<long long>(std::min<std::uint64_t>(
+                                j.get<std::uint64_t>(), static_cast<std::uint64_t>(hi) + 1))
+                          : j.get<long long>();
+  if (v < lo || v > hi)
+    w.fail(field, "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return v;
+}
+
+std::string string(const Where& w, const json& j, const std::string& field) {
+  if (!j.is_string()) w.fail(field, "must be a string");
+  return j.get<std::string>();
+}
+
+std::vector<double> numbers(const Where& w, const json& j, const std::string& field,
+                            std::size_t count, double lo = -1e6, double hi = 1e6) {
+  if (!j.is_array() || j.size() != count)
+    w.fail(field, "must be an array of " + std::to_string(count) + " numbers");
+  std::vector<double> v;
+  for (std::size_t i = 0; i < count; ++i)
+    v.push_back(number(w, j[i], field + "[" + std::to_string(i) + "]", lo, hi));
+  return v;
+}
+
+std::string resolve(const std::string& base_dir, const std::string& p) {
+  if (p.empty() || fs::path(p).is_absolute() || base_dir.empty()) return p;
+  return (fs::path(base_dir) / p).lexically_normal().string();
+}
+
+std::string read_text(const std::string& path, const std::string& what) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw Error(what + " '" + path + "': no such file");
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  if (!in && !in.eof()) throw Error(what + " '" + path + "': cannot be read");
+  return s.str();
+}
+
+json parse_json(const std::string& text, const std::string& what) {
+  try {
+    return json::parse(text);
+  } catch (const json::exception& e) {
+    throw Error(what + ": not valid JSON (" + e.what() + ")");
+  }
+}
+
+StartGoal start_goal(const Where& w, const json& j, const std::string& field) {
+  const auto s = numbers(w, member(w, j, field, "start"), field + ".start", 3);
+  const auto g = numbers(w, member(w, j, field, "goal"), field + ".goal", 2);
+  return {{s[0], s[1], s[2]}, {g[0], g[1]}};
+}
+
+/// A seeded rule: start uniform in a box with a yaw range, goal uniform in a box.
+std::vector<StartGoal> random_pairs(const Where& w, const json& j, const std::string& field,
+                                    std::size_t terrain_index) {
+  const int n = static_cast<int>(integer(w, j.at("random"), field + ".random", 1, 100000));
+  const std::uint64_t seed =
+      j.contains("seed")
+          ? static_cast<std::uint64_t>(integer(w, j.at("seed"), field + ".seed", 0, (1LL << 62)))
+          : 1;
+  const auto box = [&](const char* key) {
+    const auto b = numbers(w, member(w, j, field, key), field + "." + key, 4);
+    if (!(b[0] <= b[2] && b[1] <= b[3])) w.fail(field + "." + key, "must be [x0, y0, x1, y1]");
+    return b;
+  };
+  const auto sb = box("start_box"), gb = box("goal_box");
+  std::vector<double> yaw{0.0, 0.0};
+  if (j.contains("yaw")) yaw = numbers(w, j.at("yaw"), field + ".yaw", 2, -10.0, 10.0);
+  if (yaw[0] > yaw[1]) w.fail(field + ".yaw", "must be [low, high]");
+  Rng rng(mix_seed(seed, terrain_index));
+  std::vector<StartGoal> pairs;
+  const auto in = [&](double lo, double hi) { return lo + (hi - lo) * rng.uniform01(); };
+  for (int k = 0; k < n; ++k) {
+    StartGoal p;
+    p.start.x() = in(sb[0], sb[2]);
+    p.start.y() = in(sb[1], sb[3]);
+    p.start.z() = in(yaw[0], yaw[1]);
+    p.goal.x() = in(gb[0], gb[2]);
+    p.goal.y() = in(gb[1], gb[3]);
+    pairs.push_back(p);
+  }
+  return pairs;
+}
+
+terrain::SampleOptions sample_options(const Where& w, const json& j, const std::string& field) {
+  terrain::SampleOptions o;
+  if (j.is_null()) return o;
+  if (!j.is_object()) w.fail(field, "must be an object");
+  for (const auto& [key, value] : j.items()) {
+    if (key == "cell")
+      o.cell_m = number(w, value, field + ".cell", 1e-4, 10.0);
+    else if (key == "clearance")
+      o.ceiling_clearance_m = number(w, value, field + ".clearance", 1e-3, 100.0);
+    else if (key == "max_surface_z")
+      o.max_surface_z_m = number(w, value, field + ".max_surface_z", -1e4, 1e4);
+    else
+      w.fail(field + "." + key, "unknown sample option (expected cell, clearance, max_surface_z)");
+  }
+  return o;
+}
+
+/// The pairs of one terrain entry: "given" (from its manifest entry), a list,
+/// or a random rule.
+std::vector<StartGoal> pairs_of(const Where& w, const json& j, const std::string& field,
+                                std::size_t terrain_index, const std::vector<StartGoal>& given) {
+  if (j.is_string()) {
+    if (j.get<std::string>() != "given") w.fail(field, "must be \"given\", a list or a rule");
+    if (given.empty()) w.fail(field, "\"given\" needs a manifest entry with start and goal");
+    return given;
+  }
+  if (j.is_array()) {
+    std::vector<StartGoal> v;
+    for (std::size_t i = 0; i < j.size(); ++i)
+      v.push_back(start_goal(w, j[i], field + "[" + std::to_string(i) + "]"));
+    if (v.empty()) w.fail(field, "must list at least one pair");
+    return v;
+  }
+  if (j.is_object() && j.contains("random")) return random_pairs(w, j, field, terrain_index);
+  w.fail(field, "must be \"given\", a list of {start, goal} or {random: N, start_box, goal_box}");
+}
+
+ScorerSpec scorer_spec(const Where& w, const json& j, const std::string& field,
+                       const std::string& base_dir) {
+  ScorerSpec s;
+  if (j.is_string()) {
+    s.label = s.type = j.get<std::string>();
+  } else {
+    s.label = string(w, member(w, j, field, "name"), field + ".name");
+    s.type = j.contains("type") ? string(w, j.at("type"), field + ".type") : s.label;
+    if (j.contains("weights"))
+      s.weights_path = resolve(base_dir, string(w, j.at("weights"), field + ".weights"));
+  }
+  check_name(w, field + ".name", s.label);
+  if (s.type != "learned" && s.type != "hand" && s.type != "zero" && s.type != "random")
+    w.fail(field + ".type",
+           "unknown scorer type '" + s.type + "' (expected learned, hand, zero or random)");
+  if (s.type == "learned" && s.weights_path.empty())
+    w.fail(field, "a learned scorer needs 'weights'");
+  if (s.type != "learned" && !s.weights_path.empty())
+    w.fail(field + ".weights", "only a learned scorer takes weights");
+  return s;
+}
+
+}  // namespace
+
+std::size_t Suite::run_count() const {
+  std::size_t n = 0;
+  for (const TerrainCase& t : terrains) n += t.pairs.size();
+  return n * com_rules.size() * seeds.size() * scorers.size();
+}
+
+Shard parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  Shard s;
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    std::size_t used = 0;
+    s.index = std::stoi(text.substr(0, slash), &used);
+    if (used != slash) throw std::invalid_argument("trailing");
+    s.count = std::stoi(text.substr(slash + 1), &used);
+    if (used != text.size() - slash - 1) throw std::invalid_argument("trailing");
+  } catch (const std::exception&) {
+    throw Error("shard '" + text + "': expected K/N, e.g. 1/4");
+  }
+  if (s.count < 1 || s.count > 100000 || s.index < 1 || s.index > s.count)
+    throw Error("shard '" + text + "': needs 1 ≤ K ≤ N ≤ 100000");
+  return s;
+}
+
+Suite load_suite(const std::string& path) {
+  const std::string text = read_text(path, "suite");
+  Suite s = parse_suite(text, fs::path(path).parent_path().string(), "suite '" + path + "'");
+  s.path = path;
+  return s;
+}
+
+Suite parse_suite(const std::string& text, const std::string& base_dir, const std::string& what) {
+  const Where w{what};
+  const json j = parse_json(text, what);
+  if (!j.is_object()) w.fail("top level", "must be an object");
+  if (!j.contains("format") || j.at("format") != "footfall.suite")
+    w.fail("format", "must be \"footfall.suite\"");
+  if (!j.contains("version") || j.at("version") != 1) w.fail("version", "must be 1");
+  Suite s;
+  s.text = text;
+  s.name = string(w, member(w, j, "top level", "name"), "name");
+  check_name(w, "name", s.name);
+  if (j.contains("description")) s.description = string(w, j.at("description"), "description");
+  const std::string default_robot =
+      j.contains("robot") ? string(w, j.at("robot"), "robot") : std::string("small");
+  if (j.contains("grid")) s.grid = string(w, j.at("grid"), "grid");
+  try {
+    (void)robot_preset(default_robot);
+    (void)action_grid_preset(s.grid, 0.02);
+  } catch (const Error& e) {
+    w.fail("robot/grid", e.what());
+  }
+  if (j.contains("goal_tolerance"))
+    s.goal_tolerance_m = number(w, j.at("goal_tolerance"), "goal_tolerance", 1e-3, 100.0);
+  if (j.contains("budget")) {
+    const json& b = j.at("budget");
+    if (!b.is_object()) w.fail("budget", "must be an object");
+    for (const auto& [key, value] : b.items()) {
+      if (key == "max_steps")
+        s.max_steps = static_cast<int>(integer(w, value, "budget.max_steps", 1, 10'000'000));
+      else if (key == "max_time_s")
+        s.max_time_s = number(w, value, "budget.max_time_s", 1e-3, 1e6);
+      else if (key == "max_steps_without_progress")
+        s.max_steps_without_progress =
+            static_cast<int>(integer(w, value, "budget.max_steps_without_progress", 0, 10'000'000));
+      else
+        w.fail("budget." + key,
+               "unknown budget (expected max_steps, max_time_s, max_steps_without_progress)");
+    }
+  }
+  if (j.contains("com_rules")) {
+    const json& c = j.at("com_rules");
+    if (!c.is_array() || c.empty()) w.fail("com_rules", "must be a non-empty array of names");
+    s.com_rules.clear();
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      try {
+        s.com_rules.push_back(
+            com_rule_from_string(string(w, c[i], "com_rules[" + std::to_string(i) + "]")));
+      } catch (const Error& e) {
+        w.fail("com_rules[" + std::to_string(i) + "]", e.what());
+      }
+    }
+  }
+  if (j.contains("seeds")) {
+    const json& c = j.at("seeds");
+    if (!c.is_array() || c.empty()) w.fail("seeds", "must be a non-empty array of integers");
+    s.seeds.clear();
+    for (std::size_t i = 0; i < c.size(); ++i)
+      s.seeds.push_back(static_cast<std::uint64_t>(
+          integer(w, c[i], "seeds[" + std::to_string(i) + "]", 0, (1LL << 62))));
+  }
+  const json& scorers = member(w, j, "top level", "scorers");
+  if (!scorers.is_array() || scorers.empty()) w.fail("scorers", "must be a non-empty array");
+  std::set<std::string> labels;
+  for (std::size_t i = 0; i < scorers.size(); ++i) {
+    s.scorers.push_back(scorer_spec(w, scorers[i], "scorers[" + std::to_string(i) + "]", base_dir));
+    if (!labels.insert(s.scorers.back().label).second)
+      w.fail("scorers[" + std::to_string(i) + "]",
+             "the name '" + s.scorers.back().label + "' is used twice");
+  }
+  if (j.contains("compare")) {
+    const json& c = j.at("compare");
+    if (!c.is_array() || c.size() != 2 || !c[0].is_string() || !c[1].is_string())
+      w.fail("compare", "must be two scorer names");
+    const std::string a = c[0], b = c[1];
+    if (!labels.count(a) || !labels.count(b) || a == b)
+      w.fail("compare", "must name two different scorers of the suite");
+    s.compare = std::make_pair(a, b);
+  }
+
+  const json& terrains = member(w, j, "top level", "terrains");
+  if (!terrains.is_array() || terrains.empty()) w.fail("terrains", "must be a non-empty array");
+  std::set<std::string> names;
+  const auto add = [&](TerrainCase t, const std::string& field) {
+    check_name(w, field + ".name", t.name);
+    check_name(w, field + ".kind", t.kind);
+    try {
+      (void)robot_preset(t.robot);
+    } catch (const Error& e) {
+      w.fail(field + ".robot", e.what());
+    }
+    if (!names.insert(t.name).second)
+      w.fail(field, "the terrain name '" + t.name + "' is used twice");
+    s.terrains.push_back(std::move(t));
+  };
+  for (std::size_t i = 0; i < terrains.size(); ++i) {
+    const std::string field = "terrains[" + std::to_string(i) + "]";
+    const json& e = terrains[i];
+    if (!e.is_object()) w.fail(field, "must be an object");
+    const std::string robot =
+        e.contains("robot") ? string(w, e.at("robot"), field + ".robot") : default_robot;
+    if (e.contains("generate")) {
+      // {generate: {kinds: "all" | [..] | kind: K, difficulties: [..] | difficulty: D, seed}}
+      const json& g = e.at("generate");
+      std::vector<std::string> kinds;
+      if (g.contains("kinds") && g.at("kinds") == "all") {
+        for (auto k : terrain::terrain_kind_names()) kinds.emplace_back(k);
+      } else if (g.contains("kinds") && g.at("kinds").is_array()) {
+        for (std::size_t k = 0; k < g.at("kinds").size(); ++k)
+          kinds.push_back(
+              string(w, g.at("kinds")[k], field + ".generate.kinds[" + std::to_string(k) + "]"));
+      } else {
+        kinds.push_back(
+            string(w, member(w, g, field + ".generate", "kind"), field + ".generate.kind"));
+      }
+      std::vector<double> difficulties;
+      if (g.contains("difficulties")) {
+        const json& d = g.at("difficulties");
+        if (!d.is_array() || d.empty())
+          w.fail(field + ".generate.difficulties", "must be a non-empty array");
+        for (std::size_t k = 0; k < d.size(); ++k)
+          difficulties.push_back(number(
+              w, d[k], field + ".generate.difficulties[" + std::to_string(k) + "]", 0.0, 1.0));
+      } else {
+        difficulties.push_back(number(w, member(w, g, field + ".generate", "difficulty"),
+                                      field + ".generate.difficulty", 0.0, 1.0));
+      }
+      const std::uint64_t gseed =
+          g.contains("seed") ? static_cast<std::uint64_t>(integer(
+                                   w, g.at("seed"), field + ".generate.seed", 0, (1LL << 62)))
+                             : 1;
+      for (const std::string& kind : kinds)
+        for (double d : difficulties) {
+          TerrainCase t;
+          terrain::GeneratorOptions o;
+          try {
+            o.kind = terrain::terrain_kind_from_string(kind);
+          } catch (const Error& err) {
+            w.fail(field + ".generate", err.what());
+          }
+          o.difficulty = d;
+          o.seed = gseed;
+          char name[64];
+          std::snprintf(name, sizeof name, "%s_d%02d", kind.c_str(),
+                        static_cast<int>(std::lround(d * 10)));
+          t.name = name;
+          t.kind = kind;
+          t.difficulty = d;
+          t.generator = o;
+          t.robot = robot;
+          t.sample = sample_options(w, e.value("sample", json()), field + ".sample");
+          t.pairs =
+              pairs_of(w, member(w, e, field, "pairs"), field + ".pairs", s.terrains.size(), {});
+          add(std::move(t), field);
+        }
+    } else if (e.contains("manifest")) {
+      // Entries of a terrain manifest (data/terrains/manifest.json), by name or kind.
+      const std::string mpath = resolve(base_dir, string(w, e.at("manifest"), field + ".manifest"));
+      const json m =
+          parse_json(read_text(mpath, "terrain manifest"), "terrain manifest '" + mpath + "'");
+      const Where mw{"terrain manifest '" + mpath + "'"};
+      if (!m.is_object() || !m.contains("terrains") || !m.at("terrains").is_array())
+        mw.fail("terrains", "must be an array");
+      std::set<std::string> wanted_names, wanted_kinds;
+      if (e.contains("names"))
+        for (const auto& n : e.at("names")) wanted_names.insert(string(w, n, field + ".names"));
+      if (e.contains("kinds"))
+        for (const auto& n : e.at("kinds")) wanted_kinds.insert(string(w, n, field + ".kinds"));
+      if (wanted_names.empty() && wanted_kinds.empty())
+        w.fail(field, "a manifest entry needs 'names' or 'kinds'");
+      const fs::path mdir = fs::path(mpath).parent_path();
+      std::set<std::string> found;
+      for (std::size_t k = 0; k < m.at("terrains").size(); ++k) {
+        const json& t = m.at("terrains")[k];
+        const std::string mf = "terrains[" + std::to_string(k) + "]";
+        const std::string name = string(mw, member(mw, t, mf, "name"), mf + ".name");
+        const std::string kind = string(mw, member(mw, t, mf, "kind"), mf + ".kind");
+        if (!wanted_names.count(name) && !wanted_kinds.count(kind)) continue;
+        found.insert(name);
+        found.insert(kind);
+        TerrainCase c;
+        c.name = name;
+        c.kind = kind;
+        if (t.contains("difficulty") && t.at("difficulty").is_number())
+          c.difficulty = t.at("difficulty").get<double>();
+        c.file = (mdir / string(mw, member(mw, t, mf, "file"), mf + ".file"))
+                     .lexically_normal()
+                     .string();
+        c.robot = e.contains("robot")   ? robot
+                  : t.contains("robot") ? string(mw, t.at("robot"), mf + ".robot")
+                                        : robot;
+        c.sample = sample_options(mw, t.value("sample", json()), mf + ".sample");
+        if (e.contains("sample")) c.sample = sample_options(w, e.at("sample"), field + ".sample");
+        std::vector<StartGoal> given;
+        if (t.contains("start") && t.contains("goal")) given.push_back(start_goal(mw, t, mf));
+        c.pairs =
+            pairs_of(w, member(w, e, field, "pairs"), field + ".pairs", s.terrains.size(), given);
+        add(std::move(c), field);
+      }
+      for (const auto& n : wanted_names)
+        if (!found.count(n)) w.fail(field + ".names", "'" + n + "' is not in " + mpath);
+      for (const auto& n : wanted_kinds)
+        if (!found.count(n)) w.fail(field + ".kinds", "no terrain of kind '" + n + "' in " + mpath);
+    } else if (e.contains("file")) {
+      TerrainCase c;
+      c.file = resolve(base_dir, string(w, e.at("file"), field + ".file"));
+      c.name = e.contains("name") ? string(w, e.at("name"), field + ".name")
+                                  : fs::path(c.file).stem().string();
+      c.kind = e.contains("kind") ? string(w, e.at("kind"), field + ".kind") : "file";
+      if (e.contains("difficulty"))
+        c.difficulty = number(w, e.at("difficulty"), field + ".difficulty", 0.0, 1.0);
+      c.robot = robot;
+      c.sample = sample_options(w, e.value("sample", json()), field + ".sample");
+      c.pairs = pairs_of(w, member(w, e, field, "pairs"), field + ".pairs", s.terrains.size(), {});
+      add(std::move(c), field);
+    } else {
+      w.fail(field, "needs 'generate', 'manifest' or 'file'");
+    }
+  }
+  return s;
+}
+
+// ---- the runner ----------------------------------------------------------------
+
+namespace {
+
+struct Run {
+  std::size_t id;
+  std::size_t terrain, pair, com, seed, scorer;
+};
+
+/// The full expansion in id order: terrain, pair, COM rule, seed, scorer.
+std::vector<Run> expand(const Suite& s) {
+  std::vector<Run> runs;
+  std::size_t id = 0;
+  for (std::size_t t = 0; t < s.terrains.size(); ++t)
+    for (std::size_t p = 0; p < s.terrains[t].pairs.size(); ++p)
+      for (std::size_t c = 0; c < s.com_rules.size(); ++c)
+        for (std::size_t e = 0; e < s.seeds.size(); ++e)
+          for (std::size_t k = 0; k < s.scorers.size(); ++k) runs.push_back({id++, t, p, c, e, k});
+  return runs;
+}
+
+std::shared_ptr<const FootholdMap> load_map(const TerrainCase& t, double cell_m) {
+  terrain::SampleOptions o = t.sample;
+  if (o.cell_m == 0.0) o.cell_m = cell_m;
+  if (t.generator)
+    return std::make_shared<FootholdMap>(
+        terrain::Terrain::from_heights(terrain::generate_heights(*t.generator)).sample(o));
+  return std::make_shared<FootholdMap>(terrain::Terrain::load_any(t.file).sample(o));
+}
+
+RunRow row_of(const Suite& s, const Run& r, const planners::PlanResult& p) {
+  const TerrainCase& t = s.terrains[r.terrain];
+  RunRow row;
+  row.run_id = r.id;
+  row.suite = s.name;
+  row.terrain = t.name;
+  row.kind = t.kind;
+  row.difficulty = t.difficulty;
+  row.robot = t.robot;
+  row.pair = static_cast<int>(r.pair);
+  row.start_goal = t.pairs[r.pair];
+  row.scorer = s.scorers[r.scorer].label;
+  row.com_rule = s.com_rules[r.com];
+  row.seed = s.seeds[r.seed];
+  row.status = p.status;
+  row.cause = p.cause;
+  row.steps = p.steps;
+  row.distance_to_goal_m =
+      p.com_track.empty() ? std::numeric_limits<double>::quiet_NaN() : p.distance_to_goal_m;
+  row.body_path_m = p.path_length_m;
+  for (std::size_t k = 1; k < p.com_track.size(); ++k)
+    row.walked_m += (p.com_track[k] - p.com_track[k - 1]).head<2>().norm();
+  if (!p.margins.empty()) {
+    row.min_margin_m = *std::min_element(p.margins.begin(), p.margins.end());
+    double sum = 0.0;
+    for (double m : p.margins) sum += m;
+    row.mean_margin_m = sum / static_cast<double>(p.margins.size());
+  }
+  row.time_total_s = p.timings.total_s;
+  row.time_per_step_ms = p.steps > 0 ? 1e3 * p.timings.footsteps_s / p.steps : 0.0;
+  return row;
+}
+
+std::string picture_title(const RunRow& r) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "%s %s: %s, %d steps", r.terrain.c_str(), r.scorer.c_str(),
+                std::string(planners::to_string(r.status)).c_str(), r.steps);
+  return buf;
+}
+
+}  // namespace
+
+std::vector<std::size_t> pictured_runs(const Suite& s) {
+  // For each kind: the hardest terrain (the last one of the highest difficulty).
+  std::map<std::string, std::size_t> hardest;
+  std::vector<std::string> order;
+  for (std::size_t t = 0; t < s.terrains.size(); ++t) {
+    const TerrainCase& c = s.terrains[t];
+    auto it = hardest.find(c.kind);
+    if (it == hardest.end()) {
+      hardest[c.kind] = t;
+      order.push_back(c.kind);
+    } else if (c.difficulty >= s.terrains[it->second].difficulty) {
+      it->second = t;
+    }
+  }
+  std::vector<std::size_t> scorers;
+  for (std::size_t k = 0; k < s.scorers.size(); ++k)
+    if (!s.compare || s.scorers[k].label == s.compare->first ||
+        s.scorers[k].label == s.compare->second)
+      scorers.push_back(k);
+  std::vector<std::size_t> ids;
+  for (const Run& r : expand(s))
+    if (r.pair == 0 && r.com == 0 && r.seed == 0 &&
+        hardest.at(s.terrains[r.terrain].kind) == r.terrain &&
+        std::find(scorers.begin(), scorers.end(), r.scorer) != scorers.end())
+      ids.push_back(r.id);
+  return ids;
+}
+
+BenchResult run_suite(const Suite& s, const BenchOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<Run> runs;
+  for (const Run& r : expand(s))
+    if (o.shard.contains(r.id)) runs.push_back(r);
+
+  // Weights: one file per learned scorer, kept alive for the scorer.
+  std::vector<std::unique_ptr<WeightsFile>> weights;
+  std::vector<std::shared_ptr<const Scorer>> scorers;
+  for (const ScorerSpec& spec : s.scorers) {
+    if (spec.type == "learned") {
+      weights.push_back(std::make_unique<WeightsFile>(load_weights(spec.weights_path)));
+      const WeightsFile& w = *weights.back();
+      scorers.push_back(
+          std::make_shared<LearnedScorer>(w.value, w.training.gamma, w.training.target));
+    } else if (spec.type == "zero") {
+      scorers.push_back(std::make_shared<ZeroScorer>());
+    } else if (spec.type == "random") {
+      scorers.push_back(std::make_shared<RandomScorer>());
+    } else {
+      scorers.push_back(nullptr);  // hand-tuned: built per robot below
+    }
+  }
+
+  // Terrains this shard needs, read and sampled once, in parallel.
+  std::vector<char> needed(s.terrains.size(), 0);
+  for (const Run& r : runs) needed[r.terrain] = 1;
+  std::vector<std::size_t> to_load;
+  for (std::size_t t = 0; t < s.terrains.size(); ++t)
+    if (needed[t]) to_load.push_back(t);
+  std::vector<std::shared_ptr<const FootholdMap>> maps(s.terrains.size());
+  std::vector<RobotModel> robots(s.terrains.size());
+  std::vector<std::shared_ptr<const Scorer>> hand(s.terrains.size());
+  parallel_for(to_load.size(), o.threads, [&](std::size_t i) {
+    const std::size_t t = to_load[i];
+    robots[t] = robot_preset(s.terrains[t].robot);
+    hand[t] = std::make_shared<HandTunedScorer>(robots[t]);
+    try {
+      maps[t] = load_map(s.terrains[t], robots[t].grid_cell_m);
+    } catch (const Error& e) {
+      throw Error("terrain '" + s.terrains[t].name + "': " + e.what());
+    }
+  });
+
+  const std::vector<std::size_t> pictured = pictured_runs(s);
+  BenchResult result;
+  result.rows.resize(runs.size());
+  std::vector<std::string> pngs(runs.size());
+  const planners::FootstepPlanner planner;
+  parallel_for(
+      runs.size(), o.threads,
+      [&](std::size_t i) {
+        const Run& r = runs[i];
+        const TerrainCase& t = s.terrains[r.terrain];
+        planners::PlanRequest q;
+        q.map = maps[r.terrain];
+        q.start = t.pairs[r.pair].start;
+        q.goal = t.pairs[r.pair].goal;
+        q.goal_tolerance_m = s.goal_tolerance_m;
+        q.robot = robots[r.terrain];
+        q.scorer = scorers[r.scorer] ? scorers[r.scorer] : hand[r.terrain];
+        q.com_rule = s.com_rules[r.com];
+        q.grid = s.grid;
+        q.max_steps = s.max_steps;
+        q.max_time_s = s.max_time_s;
+        q.max_steps_without_progress = s.max_steps_without_progress;
+        q.seed = s.seeds[r.seed];
+        const planners::PlanResult p = planner.plan(q);
+        result.rows[i] = row_of(s, r, p);
+        if (o.pictures && std::binary_search(pictured.begin(), pictured.end(), r.id)) {
+          io::Image img = planners::draw_plan(*q.map, p, 900);
+          img.fill_rect(0, 0, img.width(), 13, {255, 255, 255});
+          img.text(3, 3, picture_title(result.rows[i]), {0, 0, 0});
+          pngs[i] = img.png_bytes();
+        }
+      },
+      o.progress);
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    if (!pngs[i].empty())
+      result.pictures.push_back({"plan_" + s.terrains[runs[i].terrain].kind + "_" +
+                                     s.scorers[runs[i].scorer].label + ".png",
+                                 std::move(pngs[i])});
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace footfall::bench

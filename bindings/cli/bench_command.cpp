@@ -1,0 +1,112 @@
+// footfall bench: run a benchmark suite over terrain datasets; merge shards.
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "footfall/bench/outputs.hpp"
+#include "footfall/bench/suite.hpp"
+#include "footfall/error.hpp"
+#include "navigation.hpp"
+#include "progress.hpp"
+
+namespace footfall::cli {
+
+namespace {
+
+Args bench_args() {
+  return Args(
+      "footfall bench --suite S --out DIR [--threads N] [--shard K/N]\n"
+      "       footfall bench merge --out DIR SHARD_DIR...",
+      "Runs every (terrain, start-goal pair, scorer, COM rule, seed) of a suite and writes "
+      "runs.csv, summary.md, ompl.log and pictures into DIR. `merge` combines the folders "
+      "of a sharded run into one.",
+      {
+          {"suite", "S",
+           "a suite file (a path or *.json), or the name of a shipped one: default, smoke "
+           "(data/suites/NAME.json)",
+           "default"},
+          {"out", "DIR", "output folder (created)", ""},
+          {"threads", "N", "worker threads", "2"},
+          {"shard", "K/N", "run only shard K of N (runs whose id is K-1 mod N)", "1/1"},
+          {"no-pictures", "", "skip the plan pictures (the plots are still drawn)", ""},
+          {"quiet", "", "no progress output", ""},
+      });
+}
+
+std::string suite_path(const std::string& s) {
+  if (s.find('/') != std::string::npos || s.ends_with(".json")) return s;
+  return data_file("suites/" + s + ".json");
+}
+
+int merge(std::span<char* const> argv) {
+  std::string out;
+  std::vector<std::string> dirs;
+  bool quiet = false;
+  for (std::size_t i = 0; i < argv.size(); ++i) {
+    const std::string w = argv[i];
+    if (w == "--help" || w == "-h") {
+      std::cout << "usage: footfall bench merge --out DIR SHARD_DIR...\n\n"
+                   "Combines the output folders of `footfall bench --shard K/N` (every K of one "
+                   "N, one suite) into DIR: runs.csv in run order, and the summary, OMPL log and "
+                   "plots recomputed from it.\n";
+      return 0;
+    }
+    if (w == "--out") {
+      if (i + 1 >= argv.size()) throw Error("option '--out' needs a value <DIR>");
+      out = argv[++i];
+    } else if (w.rfind("--out=", 0) == 0) {
+      out = w.substr(6);
+    } else if (w == "--quiet") {
+      quiet = true;
+    } else if (w.rfind("--", 0) == 0) {
+      throw Error("unknown option '" + w + "' for bench merge (see --help)");
+    } else {
+      dirs.push_back(w);
+    }
+  }
+  if (out.empty()) throw Error("footfall bench merge needs --out DIR");
+  if (dirs.empty()) throw Error("footfall bench merge needs the shard folders");
+  bench::merge_outputs(dirs, out);
+  if (!quiet) std::fprintf(stderr, "merged %zu shard folders into %s\n", dirs.size(), out.c_str());
+  std::printf("wrote %s/runs.csv, summary.md, ompl.log and pictures\n", out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int bench_command(std::span<char* const> argv) {
+  if (!argv.empty() && std::string(argv[0]) == "merge") return merge(argv.subspan(1));
+  Args a = bench_args();
+  a.parse(argv);
+  if (a.help_requested()) {
+    std::cout << a.help();
+    return 0;
+  }
+  if (!a.given("out")) throw Error("footfall bench needs --out DIR");
+  const bench::Suite suite = bench::load_suite(suite_path(a.str("suite")));
+  bench::BenchOptions o;
+  o.threads = static_cast<int>(a.integer("threads", 1, 256));
+  o.shard = bench::parse_shard(a.str("shard"));
+  o.pictures = !a.flag("no-pictures");
+  int total = 0;
+  for (std::size_t id = 0; id < suite.run_count(); ++id) total += o.shard.contains(id);
+  Progress bar("suite " + suite.name, total, a.flag("quiet"));
+  o.progress = [&](int done, int) { bar.update(done); };
+  const bench::BenchResult r = bench::run_suite(suite, o);
+  bar.finish();
+  const bench::SuiteInfo info = bench::SuiteInfo::of(suite);
+  bench::write_outputs(a.str("out"), info, r, o.shard, o.threads);
+  std::printf("Suite %s: %zu runs%s in %.1f s on %d threads\n\n%s\n", suite.name.c_str(),
+              r.rows.size(), o.shard.count > 1 ? (" (shard " + a.str("shard") + ")").c_str() : "",
+              r.seconds, o.threads, bench::success_table(info, r.rows).c_str());
+  std::printf("wrote %s/summary.md, runs.csv, ompl.log and %zu pictures\n", a.str("out").c_str(),
+              r.pictures.size() + 2);
+  return 0;
+}
+
+}  // namespace footfall::cli

@@ -1,0 +1,300 @@
+#include "footfall/bench/suite.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+#include "footfall/bench/outputs.hpp"
+#include "footfall/bench/stats.hpp"
+#include "test_support.hpp"
+
+namespace footfall::bench {
+namespace {
+
+using footfall::testing::expect_error;
+using footfall::testing::read_text;
+using footfall::testing::TempDir;
+using footfall::testing::write_text;
+
+const std::string kSuites = std::string(FOOTFALL_DATA_DIR) + "/suites";
+
+/// A small suite over two generated terrains (no files, no weights).
+std::string tiny_suite(const std::string& extra = "") {
+  return R"({"format": "footfall.suite", "version": 1, "name": "tiny",)" + extra + R"(
+    "budget": {"max_steps": 150, "max_time_s": 60},
+    "scorers": ["hand", "zero", {"name": "rand", "type": "random"}],
+    "compare": ["hand", "zero"],
+    "terrains": [{"generate": {"kinds": ["flat", "stairs_up"], "difficulty": 0.3},
+                  "pairs": {"random": 2, "seed": 3, "start_box": [0.4, -0.2, 0.5, 0.2],
+                            "goal_box": [3.0, -0.3, 3.1, 0.3]}}]})";
+}
+
+/// runs.csv without its timing columns.
+std::string without_timings(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line, out;
+  const std::size_t keep = csv_columns().size() - timing_columns().size();
+  while (std::getline(in, line)) {
+    std::size_t pos = 0;
+    for (std::size_t k = 0; k < keep; ++k) pos = line.find(',', pos) + 1;
+    out += line.substr(0, pos) + "\n";
+  }
+  return out;
+}
+
+TEST(Suite, ExpandsGeneratorsPairsAndScorers) {
+  const Suite s = parse_suite(tiny_suite(), "", "tiny");
+  ASSERT_EQ(s.terrains.size(), 2U);
+  EXPECT_EQ(s.terrains[0].name, "flat_d03");
+  EXPECT_EQ(s.terrains[1].kind, "stairs_up");
+  EXPECT_DOUBLE_EQ(s.terrains[1].difficulty, 0.3);
+  ASSERT_EQ(s.terrains[0].pairs.size(), 2U);
+  for (const TerrainCase& t : s.terrains)
+    for (const StartGoal& p : t.pairs) {
+      EXPECT_GE(p.start.x(), 0.4);
+      EXPECT_LE(p.start.x(), 0.5);
+      EXPECT_GE(p.goal.x(), 3.0);
+      EXPECT_LE(p.goal.y(), 0.3);
+      EXPECT_EQ(p.start.z(), 0.0);  // no yaw range: facing +x
+    }
+  // The two terrains draw different pairs from the same rule.
+  EXPECT_NE(s.terrains[0].pairs[0].start.y(), s.terrains[1].pairs[0].start.y());
+  EXPECT_EQ(s.run_count(), 2U * 2U * 3U);
+  EXPECT_EQ(s.scorers[2].label, "rand");
+  EXPECT_EQ(s.scorers[2].type, "random");
+}
+
+TEST(Suite, TheShippedSuitesLoad) {
+  const Suite d = load_suite(kSuites + "/default.json");
+  std::set<std::string> kinds;
+  for (const TerrainCase& t : d.terrains) kinds.insert(t.kind);
+  for (auto k : terrain::terrain_kind_names()) EXPECT_TRUE(kinds.count(std::string(k))) << k;
+  EXPECT_TRUE(kinds.count("scan"));
+  EXPECT_TRUE(kinds.count("ihmc"));
+  ASSERT_TRUE(d.compare.has_value());
+  EXPECT_EQ(d.compare->first, "learned");
+  const Suite smoke = load_suite(kSuites + "/smoke.json");
+  EXPECT_LT(smoke.run_count(), d.run_count());
+  EXPECT_TRUE(std::filesystem::exists(smoke.scorers[0].weights_path))
+      << smoke.scorers[0].weights_path;
+}
+
+TEST(Suite, BadManifestsNameTheFieldAndTheProblem) {
+  const std::string head = R"({"format": "footfall.suite", "version": 1, "name": "x", )";
+  const std::string terrains =
+      R"("terrains": [{"generate": {"kind": "flat", "difficulty": 0.3}, "pairs": [{"start": [0.5, 0, 0], "goal": [3, 0]}]}])";
+  expect_error([&] { parse_suite("{", "", "s.json"); }, {"s.json", "not valid JSON"});
+  expect_error([&] { parse_suite(R"({"format": "x"})", "", "s.json"); }, {"format"});
+  expect_error([&] { parse_suite(head + R"("scorers": [], )" + terrains + "}", "", "s"); },
+               {"scorers", "non-empty"});
+  expect_error([&] { parse_suite(head + R"("scorers": ["magic"], )" + terrains + "}", "", "s"); },
+               {"scorers[0].type", "magic"});
+  expect_error([&] { parse_suite(head + R"("scorers": ["learned"], )" + terrains + "}", "", "s"); },
+               {"scorers[0]", "needs 'weights'"});
+  expect_error(
+      [&] { parse_suite(head + R"("scorers": ["hand", "hand"], )" + terrains + "}", "", "s"); },
+      {"scorers[1]", "used twice"});
+  expect_error(
+      [&] {
+        parse_suite(head + R"("scorers": ["hand"], "compare": ["hand", "zero"], )" + terrains + "}",
+                    "", "s");
+      },
+      {"compare"});
+  expect_error(
+      [&] {
+        parse_suite(
+            head +
+                R"("scorers": ["hand"], "terrains": [{"generate": {"kind": "lava", "difficulty": 0.3}, "pairs": "given"}]})",
+            "", "s");
+      },
+      {"terrains[0].generate", "lava"});
+  expect_error(
+      [&] {
+        parse_suite(
+            head +
+                R"("scorers": ["hand"], "terrains": [{"generate": {"kind": "flat", "difficulty": 1.5}, "pairs": "given"}]})",
+            "", "s");
+      },
+      {"difficulty", "[0"});
+  expect_error(
+      [&] {
+        parse_suite(
+            head +
+                R"("scorers": ["hand"], "terrains": [{"generate": {"kind": "flat", "difficulty": 0.3}, "pairs": "given"}]})",
+            "", "s");
+      },
+      {"terrains[0].pairs", "given"});
+  expect_error(
+      [&] {
+        parse_suite(
+            head +
+                R"("scorers": ["hand"], "terrains": [{"generate": {"kind": "flat", "difficulty": 0.3}, "pairs": [{"start": [0.5, 0], "goal": [3, 0]}]}]})",
+            "", "s");
+      },
+      {"pairs[0].start", "3 numbers"});
+  expect_error(
+      [&] {
+        parse_suite(
+            head +
+                R"("scorers": ["hand"], "terrains": [{"generate": {"kind": "flat", "difficulty": 0.3}, "pairs": {"random": 0, "start_box": [0,0,1,1], "goal_box": [0,0,1,1]}}]})",
+            "", "s");
+      },
+      {"pairs.random", "integer in [1"});
+  expect_error(
+      [&] {
+        parse_suite(
+            head +
+                R"("scorers": ["hand"], "terrains": [{"manifest": "nowhere.json", "names": ["a"], "pairs": "given"}]})",
+            "/tmp", "s");
+      },
+      {"terrain manifest", "nowhere.json", "no such file"});
+  expect_error(
+      [&] {
+        parse_suite(
+            head +
+                R"("scorers": ["hand"], "terrains": [{"manifest": "../terrains/manifest.json", "names": ["atlantis"], "pairs": "given"}]})",
+            kSuites, "s");
+      },
+      {"terrains[0].names", "atlantis"});
+  expect_error([&] { parse_suite(head + R"("scorers": ["ha,nd"], )" + terrains + "}", "", "s"); },
+               {"scorers[0].name", "letters, digits"});
+  expect_error(
+      [&] {
+        parse_suite(head + R"("scorers": ["hand"], "com_rules": ["wobble"], )" + terrains + "}", "",
+                    "s");
+      },
+      {"com_rules[0]", "wobble"});
+  expect_error(
+      [&] {
+        parse_suite(head + R"("scorers": ["hand"], "budget": {"max_steps": -1}, )" + terrains + "}",
+                    "", "s");
+      },
+      {"budget.max_steps"});
+}
+
+TEST(Suite, ShardsParseAndPartitionTheRuns) {
+  const Shard s = parse_shard("2/3");
+  EXPECT_EQ(s.index, 2);
+  EXPECT_EQ(s.count, 3);
+  EXPECT_TRUE(s.contains(1));
+  EXPECT_TRUE(s.contains(4));
+  EXPECT_FALSE(s.contains(0));
+  for (const char* bad : {"", "3", "0/2", "3/2", "1/0", "a/b", "1/2x", "-1/2"})
+    expect_error([&] { parse_shard(bad); }, {"shard", bad});
+}
+
+TEST(Stats, WilsonIntervalsAndExactBinomialTests) {
+  // Reference values: Wilson 95 % for 0/10 and 5/10; binomial tails by hand.
+  const Interval a = wilson_interval(0, 10);
+  EXPECT_DOUBLE_EQ(a.low, 0.0);
+  EXPECT_NEAR(a.high, 0.2775, 1e-4);
+  const Interval b = wilson_interval(5, 10);
+  EXPECT_NEAR(b.low, 0.2366, 1e-4);
+  EXPECT_NEAR(b.high, 0.7634, 1e-4);
+  EXPECT_EQ(wilson_interval(0, 0).high, 1.0);
+  EXPECT_NEAR(binomial_two_sided_p(0, 5), 2.0 / 32.0, 1e-12);
+  EXPECT_NEAR(binomial_two_sided_p(2, 10), 2.0 * 56.0 / 1024.0, 1e-12);
+  EXPECT_DOUBLE_EQ(binomial_two_sided_p(8, 10), binomial_two_sided_p(2, 10));
+  EXPECT_DOUBLE_EQ(binomial_two_sided_p(5, 10), 1.0);
+  EXPECT_DOUBLE_EQ(binomial_two_sided_p(0, 0), 1.0);
+  EXPECT_DOUBLE_EQ(median({3.0, 1.0, 2.0}), 2.0);
+  EXPECT_DOUBLE_EQ(quantile({1.0, 2.0, 3.0, 4.0}, 0.25), 1.75);
+  EXPECT_TRUE(std::isnan(median({})));
+}
+
+TEST(Bench, RunsEveryCaseAndNamesEveryFailure) {
+  const Suite s = parse_suite(tiny_suite(), "", "tiny");
+  const BenchResult r = run_suite(s, {.threads = 2});
+  ASSERT_EQ(r.rows.size(), s.run_count());
+  for (std::size_t i = 0; i < r.rows.size(); ++i) {
+    const RunRow& row = r.rows[i];
+    EXPECT_EQ(row.run_id, i);
+    EXPECT_EQ(row.status == planners::PlanStatus::kSuccess,
+              row.cause == planners::FailureCause::kNone);
+    if (row.status == planners::PlanStatus::kSuccess) {
+      EXPECT_LE(row.distance_to_goal_m, 0.15 + 1e-9);
+      EXPECT_GE(row.min_margin_m, 0.0);
+    }
+    EXPECT_LE(row.steps, 150);
+  }
+  // The hand-tuned scorer reaches a 2.6 m goal on flat ground.
+  EXPECT_EQ(r.rows[0].scorer, "hand");
+  EXPECT_EQ(r.rows[0].status, planners::PlanStatus::kSuccess);
+  // One picture per kind and compared scorer.
+  std::set<std::string> files;
+  for (const Picture& p : r.pictures) files.insert(p.file);
+  EXPECT_EQ(files, (std::set<std::string>{"plan_flat_hand.png", "plan_flat_zero.png",
+                                          "plan_stairs_up_hand.png", "plan_stairs_up_zero.png"}));
+}
+
+TEST(Bench, SameRowsForAnyThreadCountAndShardSplit) {
+  const Suite s = parse_suite(tiny_suite(), "", "tiny");
+  const SuiteInfo info = SuiteInfo::of(s);
+  const std::string one = without_timings(runs_csv(run_suite(s, {.threads = 1}).rows));
+  const std::string two = without_timings(runs_csv(run_suite(s, {.threads = 2}).rows));
+  EXPECT_EQ(one, two);
+
+  const TempDir dir;
+  const std::string a = dir.file("a"), b = dir.file("b"), m = dir.file("m");
+  for (const auto& [path, k] : {std::pair{a, 1}, std::pair{b, 2}}) {
+    const Shard shard{k, 2};
+    write_outputs(path, info, run_suite(s, {.threads = 1, .shard = shard}), shard, 1);
+  }
+  EXPECT_LT(parse_runs_csv(read_text(a + "/runs.csv"), "a").size(), s.run_count());
+  merge_outputs({b, a}, m);
+  EXPECT_EQ(without_timings(read_text(m + "/runs.csv")), one);
+  for (const char* f : {"summary.md", "ompl.log", "success.png", "margin.png",
+                        "plan_stairs_up_hand.png", "bench.json"})
+    EXPECT_TRUE(std::filesystem::exists(m + "/" + f)) << f;
+
+  // Merging refuses what does not fit.
+  expect_error([&] { merge_outputs({a}, m); }, {"1 of 2 shards"});
+  expect_error([&] { merge_outputs({a, a}, m); }, {"given twice"});
+  expect_error([&] { merge_outputs({dir.file("nothing")}, m); }, {"no bench.json"});
+  const std::string other = dir.file("other");
+  const Suite s2 = parse_suite(tiny_suite(R"( "seeds": [2],)"), "", "tiny2");
+  write_outputs(other, SuiteInfo::of(s2), run_suite(s2, {.shard = {2, 2}}), {2, 2}, 1);
+  expect_error([&] { merge_outputs({a, other}, m); }, {"another suite"});
+}
+
+TEST(Bench, RunsCsvRoundTripsAndMalformedFilesAreRefused) {
+  const Suite s = parse_suite(tiny_suite(), "", "tiny");
+  const std::string csv = runs_csv(run_suite(s, {.threads = 2}).rows);
+  EXPECT_EQ(runs_csv(parse_runs_csv(csv, "runs.csv")), csv);
+  std::string header = csv.substr(0, csv.find('\n'));
+  std::string expected;
+  for (auto c : csv_columns()) {
+    if (!expected.empty()) expected += ',';
+    expected += c;
+  }
+  EXPECT_EQ(header, expected);
+  expect_error([&] { parse_runs_csv("", "r.csv"); }, {"r.csv", "empty"});
+  expect_error([&] { parse_runs_csv("a,b\n", "r.csv"); }, {"r.csv", "line 1", "header"});
+  expect_error([&] { parse_runs_csv(header + "\n1,2,3\n", "r.csv"); }, {"line 2", "3 fields"});
+  std::string row = csv.substr(csv.find('\n') + 1);
+  row = row.substr(0, row.find('\n'));
+  const std::string bad_status =
+      header + "\n" + row.replace(row.find(",success,"), 9, ",flying,") + "\n";
+  expect_error([&] { parse_runs_csv(bad_status, "r.csv"); }, {"plan status", "flying"});
+}
+
+TEST(Bench, SummaryHasTheTablesAndTheOmplLogItsPlanners) {
+  const Suite s = parse_suite(tiny_suite(), "", "tiny");
+  const BenchResult r = run_suite(s, {.threads = 2, .pictures = false});
+  const SuiteInfo info = SuiteInfo::of(s);
+  const std::string md = summary_markdown(info, r.rows, {}, r.seconds, 2);
+  for (const char* needle : {"## Success rate", "| stairs_up |", "## hand − zero, paired",
+                             "McNemar", "## Why runs did not succeed", "success.png"})
+    EXPECT_NE(md.find(needle), std::string::npos) << needle;
+  const std::string log = ompl_log(info, r.rows, r.seconds);
+  EXPECT_EQ(log.rfind("footfall version ", 0), 0U);
+  EXPECT_NE(log.find("\n3 planners\nhand\n"), std::string::npos);
+  EXPECT_NE(log.find("\n4 runs\n"), std::string::npos);  // 2 terrains × 2 pairs per scorer
+  EXPECT_NE(log.find("status|success|fell|stuck|"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace footfall::bench
