@@ -1,6 +1,7 @@
 # GoogleTest suites mirroring the folders, plus the CLI tests (pytest).
 find_package(GTest REQUIRED)
 include(GoogleTest)
+find_package(nlohmann_json 3 REQUIRED)
 
 add_library(footfall_test_support INTERFACE)
 target_compile_definitions(footfall_test_support INTERFACE
@@ -29,10 +30,10 @@ add_executable(footfall_core_tests
   lib/report_experiment_test.cpp
 )
 target_link_libraries(footfall_core_tests PRIVATE footfall::core footfall_test_support
+                      nlohmann_json::nlohmann_json
                       GTest::gtest_main footfall_warnings)
 gtest_discover_tests(footfall_core_tests DISCOVERY_TIMEOUT 60)
 
-find_package(nlohmann_json 3 REQUIRED)
 add_executable(footfall_terrain_tests
   terrain/terrain_test.cpp
   terrain/generators_test.cpp

@@ -73,8 +73,7 @@ std::shared_ptr<const Scorer> make_scorer(const std::string& name, const Weights
                                           const RobotModel& robot) {
   if (name == "learned") {
     if (weights == nullptr) throw Error("--scorer learned needs --weights FILE");
-    return std::make_shared<LearnedScorer>(weights->value, weights->training.gamma,
-                                           weights->training.target);
+    return std::make_shared<LearnedScorer>(learned_scorer(*weights));
   }
   if (name == "hand") return std::make_shared<HandTunedScorer>(robot);
   if (name == "zero") return std::make_shared<ZeroScorer>();

@@ -66,10 +66,14 @@ WeightsFile train_navigation(const NavigationOptions& o, bool quiet) {
   TrainOptions t = terrain_training();
   t.trajectories = o.trajectories_per_terrain;
   t.step_cap = o.step_cap;
+  t.gamma = o.gamma;
+  t.alpha = o.alpha;
   StepModelConfig config;
   config.grid = action_grid_preset("nav144", config.robot.grid_cell_m);
   config.keep_feet_on_their_side = true;
-  config.reward.progress_per_m = kNavigationProgressReward;
+  config.reward.progress_per_m = o.progress_per_m;
+  config.reward.step_cost = o.step_cost;
+  config.reward.fall_reward = config.reward.stuck_reward = o.fall_reward;
   ValueFunction value = ValueFunction::zero(t.features, t.scaling, config.robot);
   Rng rng(o.seed);
   long long transitions = 0;
@@ -92,13 +96,13 @@ WeightsFile train_navigation(const NavigationOptions& o, bool quiet) {
   }
   bar.finish();
   t.seed = o.seed;
-  return WeightsFile{value, config.robot, config.grid, config.com_rule, t, transitions, diverged};
+  return WeightsFile{value, config.robot, config.grid, config.com_rule,
+                     t,     transitions,  diverged,    config.reward};
 }
 
 int compare_scorers(const CompareOptions& o, bool quiet, const std::string& json_path) {
   const WeightsFile weights = load_weights(o.weights_path);
-  const auto learned = std::make_shared<LearnedScorer>(weights.value, weights.training.gamma,
-                                                       weights.training.target);
+  const auto learned = std::make_shared<LearnedScorer>(learned_scorer(weights));
   const RobotModel robot;
   const std::vector<std::pair<std::string, std::shared_ptr<const Scorer>>> scorers{
       {"learned", learned},

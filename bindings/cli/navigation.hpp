@@ -18,6 +18,13 @@ std::string default_weights_path();
 struct NavigationOptions {
   int trajectories_per_terrain{40};
   int step_cap{300};
+  double progress_per_m{kNavigationProgressReward};
+  double step_cost{0.0};
+  double gamma{0.95};
+  /// −5, not the report's −100: at −100 (and −10, −20) the fall term swamps
+  /// the value and the learned scorer dawdles (docs/benchmarks.md).
+  double fall_reward{-5.0};
+  double alpha{0.005};
   std::uint64_t seed{1};
 };
 

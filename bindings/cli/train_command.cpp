@@ -49,6 +49,10 @@ Args train_args() {
       {"threads", "N", "seed-report, com-rules, terrain-kinds: worker threads", "2"},
       {"difficulties", "LIST", "terrain-kinds: difficulties, comma-separated", "0.3,0.6,1"},
       {"quiet", "", "no progress output", ""},
+      {"progress-reward", "R", "navigation: reward per metre of progress along the path", "1"},
+      {"fall-reward", "R", "navigation: reward of a fall or a stuck end", "-5"},
+      {"step-cost", "C", "navigation: cost of every stable step (> 0 also makes the goal terminal)",
+       "0"},
       {"checkpoint", "FILE",
        "save the run here every --checkpoint-every trajectories and on SIGINT/SIGTERM", ""},
       {"checkpoint-every", "N", "trajectories between checkpoints", "10"},
@@ -137,16 +141,25 @@ int train_command(std::span<char* const> argv) {
   }
   if (a.str("preset") == "seed-report" || a.str("preset") == "com-rules")
     return run_experiment(a, a.str("preset"));
+  if (a.str("preset") != "navigation")
+    for (const char* o : {"progress-reward", "step-cost", "fall-reward"})
+      if (a.given(o))
+        throw Error(std::string("option '--") + o + "' applies to --preset navigation only");
   if (a.str("preset") == "navigation") {
-    for (const char* single : {"features", "scaling", "update", "target", "alpha", "gamma",
-                               "epsilon", "com", "transitions", "robot", "grid", "terrain", "start",
-                               "goal", "cell", "max-surface-z", "json"})
+    for (const char* single :
+         {"features", "scaling", "update", "target", "epsilon", "com", "transitions", "robot",
+          "grid", "terrain", "start", "goal", "cell", "max-surface-z", "json"})
       if (a.given(single))
         throw Error(std::string("option '--") + single + "' does not apply to --preset navigation");
     NavigationOptions o;
     if (a.given("trajectories"))
       o.trajectories_per_terrain = static_cast<int>(a.integer("trajectories", 1, 1'000'000));
     if (a.given("step-cap")) o.step_cap = static_cast<int>(a.integer("step-cap", 1, 1'000'000));
+    o.progress_per_m = a.number("progress-reward", 0.0, 1e3);
+    o.step_cost = a.number("step-cost", 0.0, 1e3);
+    if (a.given("gamma")) o.gamma = a.number("gamma", 0.0, 1.0);
+    o.fall_reward = a.number("fall-reward", -1e6, 0.0);
+    if (a.given("alpha")) o.alpha = a.number("alpha", 1e-9, 10.0);
     o.seed = a.seed("seed");
     const auto t0 = std::chrono::steady_clock::now();
     const WeightsFile w = train_navigation(o, a.flag("quiet"));
@@ -214,7 +227,8 @@ int train_command(std::span<char* const> argv) {
   const auto save = [&](const TrainState& st) {
     save_checkpoint(checkpoint,
                     Checkpoint{WeightsFile{st.value, model.config().robot, model.config().grid,
-                                           model.config().com_rule, t, st.transitions, st.diverged},
+                                           model.config().com_rule, t, st.transitions, st.diverged,
+                                           model.config().reward},
                                st.episodes_done, st.episode_steps, st.rng.state()});
   };
   const InterruptGuard interrupts;
@@ -255,7 +269,7 @@ int train_command(std::span<char* const> argv) {
       w.mean_margin_m);
   const WeightsFile file{
       r.value, model.config().robot, model.config().grid, model.config().com_rule,
-      t,       r.transitions,        r.diverged};
+      t,       r.transitions,        r.diverged,          model.config().reward};
   if (a.given("out")) {
     save_weights(a.str("out"), file);
     std::printf("weights written to %s\n", a.str("out").c_str());

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
 
 #include "footfall/error.hpp"
@@ -47,6 +49,32 @@ TEST(WeightsIo, SaveThenLoadIsIdentical) {
   for (const auto& e : std::filesystem::directory_iterator(dir.file("")))
     files += e.is_regular_file();
   EXPECT_EQ(files, 2);
+}
+
+TEST(WeightsIo, TheRewardRoundTripsAndOlderFilesGetTheDefaults) {
+  WeightsFile w = trained_file();
+  w.reward.fall_reward = -5.0;
+  w.reward.stuck_reward = -5.0;
+  w.reward.progress_per_m = 1.0;
+  w.reward.step_cost = 0.25;
+  const std::string text = weights_to_json(w);
+  const WeightsFile back = weights_from_json(text, "w");
+  EXPECT_EQ(back.reward.fall_reward, -5.0);
+  EXPECT_EQ(back.reward.stuck_reward, -5.0);
+  EXPECT_EQ(back.reward.progress_per_m, 1.0);
+  EXPECT_EQ(back.reward.step_cost, 0.25);
+  // A file written before the block existed: the report's reward.
+  nlohmann::json j = nlohmann::json::parse(text);
+  j.erase("reward");
+  const WeightsFile old = weights_from_json(j.dump(), "old");
+  EXPECT_EQ(old.reward.fall_reward, RewardOptions{}.fall_reward);
+  EXPECT_EQ(old.reward.step_cost, 0.0);
+  j = nlohmann::json::parse(text);
+  j["reward"]["step_cost"] = -1.0;
+  testing::expect_error([&] { (void)weights_from_json(j.dump(), "neg"); }, {"neg", "step_cost"});
+  j["reward"].erase("step_cost");
+  testing::expect_error([&] { (void)weights_from_json(j.dump(), "missing"); },
+                        {"missing", "step_cost"});
 }
 
 /// Expects load_weights(path) to throw an Error whose message holds `path` and `needle`.

@@ -570,8 +570,7 @@ BenchResult run_suite(const Suite& s, const BenchOptions& o) {
     if (spec.type == "learned") {
       weights.push_back(std::make_unique<WeightsFile>(load_weights(spec.weights_path)));
       const WeightsFile& w = *weights.back();
-      scorers.push_back(
-          std::make_shared<LearnedScorer>(w.value, w.training.gamma, w.training.target));
+      scorers.push_back(std::make_shared<LearnedScorer>(learned_scorer(w)));
     } else if (spec.type == "zero") {
       scorers.push_back(std::make_shared<ZeroScorer>());
     } else if (spec.type == "random") {

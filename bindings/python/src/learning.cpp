@@ -20,8 +20,7 @@ namespace {
 class OwningLearnedScorer final : public Scorer {
  public:
   explicit OwningLearnedScorer(std::shared_ptr<const WeightsFile> w)
-      : weights_(std::move(w)),
-        inner_(weights_->value, weights_->training.gamma, weights_->training.target) {}
+      : weights_(std::move(w)), inner_(learned_scorer(*weights_)) {}
 
  protected:
   double do_score(const State& from, const Transition& t) const override {
@@ -111,9 +110,9 @@ void define_learning(py::module_& m) {
             progress(p.trajectory, p.trajectories);
           });
         }();
-        return std::make_shared<WeightsFile>(
-            WeightsFile{std::move(r.value), model.config().robot, model.config().grid,
-                        model.config().com_rule, t, r.transitions, r.diverged});
+        return std::make_shared<WeightsFile>(WeightsFile{
+            std::move(r.value), model.config().robot, model.config().grid, model.config().com_rule,
+            t, r.transitions, r.diverged, model.config().reward});
       },
       py::arg("map") = nullptr, py::arg("start") = Eigen::Vector2d(0.4, 0.0),
       py::arg("goal") = Eigen::Vector2d(5.6, 0.0), py::arg("trajectories") = 100,

@@ -33,7 +33,8 @@ StepModel::StepModel(StepModelConfig config, ReferencePath path)
   FOOTFALL_CHECK(
       std::isfinite(config_.reward.fall_reward) && std::isfinite(config_.reward.stuck_reward) &&
           std::isfinite(config_.reward.fall_epsilon_m) && config_.reward.fall_epsilon_m >= 0.0 &&
-          std::isfinite(config_.reward.progress_per_m),
+          std::isfinite(config_.reward.progress_per_m) && config_.reward.step_cost >= 0.0 &&
+          std::isfinite(config_.reward.step_cost),
       config_.reward.fall_reward, config_.reward.stuck_reward, config_.reward.fall_epsilon_m);
   FOOTFALL_CHECK(config_.goal_tolerance_m >= 0.0 && std::isfinite(config_.goal_tolerance_m),
                  config_.goal_tolerance_m);
@@ -177,6 +178,7 @@ StepOutcome StepModel::step(const State& s, int a, Transition& out, StepPass pas
   out.reward = step_reward(out.next, config_.reward);
   if (config_.reward.progress_per_m != 0.0)
     out.reward += config_.reward.progress_per_m * (out.next.path.arclength_m - s.path.arclength_m);
+  if (out.outcome == StepOutcome::kStable) out.reward -= config_.reward.step_cost;
   return out.outcome;
 }
 

@@ -65,17 +65,20 @@ struct EpisodeRunner {
                    ? step
                    : -1;
       }
-      const bool terminal = chosen.outcome == StepOutcome::kFall;
+      // With a step cost the goal is terminal too (see RewardOptions::step_cost).
+      const bool goal = model.reached_goal(chosen.next);
+      const bool terminal =
+          chosen.outcome == StepOutcome::kFall || (goal && model.config().reward.step_cost > 0.0);
       state.value.features(chosen.next, phi_next);
       const double v_next = terminal ? 0.0 : state.value.value(phi_next);
       if (!update(
               td_error(chosen.reward, v_next, state.value.value(phi_s), options.gamma, terminal)))
         return -1;
-      if (terminal) return step;
+      if (terminal) return goal ? step + 1 : step;
       // Arriving ends the episode like the step cap does: the update above
       // bootstrapped. Treating the goal as terminal (V = 0) would teach the
       // value to avoid it, since every stable step earns a positive margin.
-      if (model.reached_goal(chosen.next)) return step + 1;
+      if (goal) return step + 1;
       s = chosen.next;
       phi_s = phi_next;
     }

@@ -119,7 +119,13 @@ std::string weights_to_json(const WeightsFile& w) {
                   {"com_rule", std::string(to_string(w.com_rule))},
                   {"training", training_to_json(w.training)},
                   {"transitions", w.transitions},
-                  {"diverged", w.diverged}};
+                  {"diverged", w.diverged},
+                  {"reward",
+                   {{"fall", w.reward.fall_reward},
+                    {"stuck", w.reward.stuck_reward},
+                    {"fall_epsilon_m", w.reward.fall_epsilon_m},
+                    {"progress_per_m", w.reward.progress_per_m},
+                    {"step_cost", w.reward.step_cost}}}};
   return j.dump(2) + "\n";
 }
 
@@ -157,7 +163,21 @@ WeightsFile weights_from_json(const std::string& text, const std::string& source
   w.training = training_from_json(f.object("training"), set, mode);
   w.transitions = f.integer("transitions");
   w.diverged = f.boolean("diverged");
+  if (j.contains("reward")) {
+    const JsonFields r = f.object("reward");
+    w.reward.fall_reward = r.number("fall");
+    w.reward.stuck_reward = r.number("stuck");
+    w.reward.fall_epsilon_m = r.number("fall_epsilon_m");
+    w.reward.progress_per_m = r.number("progress_per_m");
+    w.reward.step_cost = r.number("step_cost");
+    if (w.reward.fall_epsilon_m < 0.0 || w.reward.step_cost < 0.0)
+      r.fail("fall_epsilon_m and step_cost must be ≥ 0");
+  }
   return w;
+}
+
+LearnedScorer learned_scorer(const WeightsFile& w) {
+  return LearnedScorer(w.value, w.training.gamma, w.training.target, w.reward.fall_reward);
 }
 
 void save_weights(const std::string& path, const WeightsFile& w) {

@@ -15,6 +15,11 @@ struct RewardOptions {
   /// kNavigationProgressReward, without which a learned value walks in
   /// tiny steps (every stable step earns its margin, progress earns nothing).
   double progress_per_m{0.0};
+  /// Subtracted from every stable step's reward: with it above the usual
+  /// margin a step costs, so a value learned for navigation prefers short
+  /// walks, and the trainer then ends an episode at the goal as terminal
+  /// (V = 0). 0 (no cost, the goal bootstraps) is the report's setting.
+  double step_cost{0.0};
 };
 
 inline constexpr double kNavigationProgressReward = 1.0;

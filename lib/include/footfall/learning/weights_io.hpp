@@ -10,6 +10,8 @@
 #include <string_view>
 #include <vector>
 
+#include "footfall/learning/reward.hpp"
+#include "footfall/learning/scorer.hpp"
 #include "footfall/learning/trainer.hpp"
 #include "footfall/learning/value_function.hpp"
 #include "footfall/model/action_grid.hpp"
@@ -27,7 +29,14 @@ struct WeightsFile {
   TrainOptions training{};
   std::int64_t transitions{0};
   bool diverged{false};
+  /// The reward the value was learned with ("reward" in the file; files
+  /// without it were written before it was recorded and get the defaults).
+  RewardOptions reward{};
 };
+
+/// The weights' learned scorer: their γ and target, and their training's
+/// fall reward as the value floor. Holds a reference: `w` must outlive it.
+LearnedScorer learned_scorer(const WeightsFile& w);
 
 /// The format's name and version, written into every file.
 inline constexpr std::string_view kWeightsFormat = "footfall.weights";
