@@ -19,11 +19,13 @@ pybind11_add_module(footfall_python MODULE
   src/terrain.cpp
   src/learning.cpp
   src/planning.cpp
+  src/bench.cpp
 )
 set_target_properties(footfall_python PROPERTIES OUTPUT_NAME _footfall
                       LIBRARY_OUTPUT_DIRECTORY ${FOOTFALL_PYTHON_DIR}
                       INSTALL_RPATH "$ORIGIN/../../..")
 target_link_libraries(footfall_python PRIVATE footfall::core footfall::terrain footfall::planners
+                      footfall::bench
                       footfall_warnings)
 foreach(f __init__.py plot.py)
   configure_file(footfall/${f} ${FOOTFALL_PYTHON_DIR}/${f} COPYONLY)

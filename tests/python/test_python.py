@@ -156,6 +156,50 @@ def test_plots_write_pictures(flat, tmp_path):
         assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
+def test_the_bench_runner_matches_the_cli_and_plots(tmp_path):
+    smoke = os.path.join(DATA, "suites", "smoke.json")
+    suite = footfall.Suite.load(smoke)
+    assert suite.name == "smoke" and suite.run_count == 20
+    assert suite.scorers == ["learned", "hand", "zero", "random"]
+    calls = []
+    result = footfall.run_suite(suite, threads=2, progress=lambda d, n: calls.append((d, n)))
+    assert len(result.rows) == 20 and calls[-1] == (20, 20)
+    assert [r["run_id"] for r in result.rows] == list(range(20))
+    assert "| **all** |" in result.summary
+    out = tmp_path / "py"
+    result.write(str(out))
+    cli = tmp_path / "cli"
+    subprocess.run([CLI, "bench", "--suite", smoke, "--out", str(cli), "--quiet"], check=True,
+                   capture_output=True)
+    def untimed(rows):  # timings aside; NaN (no difficulty, no margin) as None
+        return [{k: (None if isinstance(v, float) and v != v else v) for k, v in r.items()
+                 if not k.startswith("time_")} for r in rows]
+    assert untimed(footfall.read_runs(str(cli / "runs.csv"))) == \
+        untimed(footfall.read_runs(str(out / "runs.csv")))
+    shards = []
+    for k in (1, 2):
+        part = footfall.run_suite(suite, shard=f"{k}/2", pictures=False)
+        part.write(str(tmp_path / f"s{k}"))
+        shards.append(str(tmp_path / f"s{k}"))
+    footfall.merge_bench(shards, str(tmp_path / "merged"))
+    assert untimed(footfall.read_runs(str(tmp_path / "merged" / "runs.csv"))) == \
+        untimed(footfall.read_runs(str(out / "runs.csv")))
+    for what in ("success", "margin"):
+        path = tmp_path / f"{what}.png"
+        footfall.plot.save(footfall.plot.plot_bench(str(out), what=what), str(path))
+        assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    with pytest.raises(ValueError, match="shard '0/2'"):
+        footfall.run_suite(suite, shard="0/2")
+    with pytest.raises(ValueError, match="scorers"):
+        footfall.Suite.parse('{"format": "footfall.suite", "version": 1, "name": "x", '
+                             '"scorers": [], "terrains": []}')
+
+    def boom(done, total):
+        raise KeyError("stop")
+    with pytest.raises(RuntimeError, match="progress callback raised"):
+        footfall.run_suite(suite, progress=boom, pictures=False)
+
+
 def test_readme_python_example_runs_as_written(tmp_path):
     readme = open(os.environ["README"]).read()
     block = re.search(r"```python\n(.*?)```", readme, re.S)

@@ -5,6 +5,7 @@ sample --out F.png` and `footfall plan --png` draw them.
 """
 
 import json
+import os
 
 import matplotlib
 
@@ -70,21 +71,77 @@ def plot_plan(fmap, result, ax=None, triangles_every=10):
     return ax
 
 
-def plot_bench(runs, ax=None):
-    """Success rate per scorer from `footfall plan --preset scorers --json F`
-    (a path or the parsed JSON)."""
+def _wilson(k, n, z=1.959963984540054):
+    if n == 0:
+        return 0.0, 1.0
+    p = k / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z * np.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    return max(0.0, centre - half), min(1.0, centre + half)
+
+
+def _bench_rows(runs):
+    """Rows from a bench output folder, a runs.csv, run_suite's rows, or the
+    JSON of `footfall plan --preset scorers --json F`."""
     if isinstance(runs, str):
-        with open(runs) as f:
-            runs = json.load(f)
-    rows = runs["runs"] if isinstance(runs, dict) else runs
-    scorers = sorted({r["scorer"] for r in rows})
-    rate = [np.mean([r["status"] == "success" for r in rows if r["scorer"] == s])
-            for s in scorers]
+        if os.path.isdir(runs):
+            runs = os.path.join(runs, "runs.csv")
+        if runs.endswith(".json"):
+            with open(runs) as f:
+                runs = json.load(f)
+        else:
+            from . import read_runs
+            return read_runs(runs)
+    if isinstance(runs, dict):
+        runs = runs["runs"]
+    rows = list(runs)
+    for r in rows:
+        r.setdefault("kind", "all")
+    return rows
+
+
+def plot_bench(runs, what="success", ax=None):
+    """What `footfall bench` plots, from its output folder (or runs.csv, or
+    run_suite(...).rows): `what="success"` is the success rate per terrain
+    kind and scorer with 95 % Wilson intervals; `what="margin"` the median
+    and quartiles of each run's smallest margin [mm]."""
+    rows = _bench_rows(runs)
+    kinds = list(dict.fromkeys(r["kind"] for r in rows)) + ["all"]
+    scorers = list(dict.fromkeys(r["scorer"] for r in rows))
     if ax is None:
-        _, ax = plt.subplots(figsize=(5, 3.5))
-    ax.bar(scorers, [100 * r for r in rate], color="#3b528b")
-    ax.set_ylabel("success [%]")
-    ax.set_ylim(0, 100)
+        _, ax = plt.subplots(figsize=(max(6, 1.1 * len(kinds) + 2), 4))
+    width = 0.8 / max(len(scorers), 1)
+    for k, s in enumerate(scorers):
+        values, low, high = [], [], []
+        for kind in kinds:
+            mine = [r for r in rows if r["scorer"] == s and (kind == "all" or r["kind"] == kind)]
+            if what == "success":
+                n, ok = len(mine), sum(r["status"] == "success" for r in mine)
+                lo, hi = _wilson(ok, n)
+                v = 100 * ok / n if n else np.nan
+                values.append(v)
+                low.append(v - 100 * lo if n else 0)
+                high.append(100 * hi - v if n else 0)
+            elif what == "margin":
+                m = [1e3 * float(r["min_margin_m"]) for r in mine
+                     if int(r["steps"]) > 0 and np.isfinite(float(r["min_margin_m"]))]
+                v = np.median(m) if m else np.nan
+                values.append(v)
+                low.append(v - np.percentile(m, 25) if m else 0)
+                high.append(np.percentile(m, 75) - v if m else 0)
+            else:
+                raise ValueError(f"plot_bench: what must be 'success' or 'margin', got {what!r}")
+        x = np.arange(len(kinds)) + (k - (len(scorers) - 1) / 2) * width
+        ax.bar(x, values, width, yerr=[low, high], capsize=2, label=s)
+    ax.set_xticks(np.arange(len(kinds)))
+    ax.set_xticklabels(kinds, rotation=30, ha="right")
+    if what == "success":
+        ax.set_ylabel("success [%]")
+        ax.set_ylim(0, 100)
+    else:
+        ax.set_ylabel("min margin [mm]")
+        ax.axhline(0, color="black", lw=0.8)
+    ax.legend(fontsize=8)
     return ax
 
 

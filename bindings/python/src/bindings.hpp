@@ -11,5 +11,6 @@ void define_model(py::module_& m);     // RobotModel, ActionGrid, Stance, the ma
 void define_terrain(py::module_& m);   // Terrain: load, generate, info, sample
 void define_learning(py::module_& m);  // features, training, weights, scorers, walks
 void define_planning(py::module_& m);  // FootstepPlanner, PlanRequest, PlanResult
+void define_bench(py::module_& m);     // Suite, run_suite, BenchResult, merge_bench, read_runs
 
 }  // namespace footfall::python

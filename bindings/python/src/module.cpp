@@ -11,4 +11,5 @@ PYBIND11_MODULE(_footfall, m) {
   footfall::python::define_terrain(m);
   footfall::python::define_learning(m);
   footfall::python::define_planning(m);
+  footfall::python::define_bench(m);
 }
