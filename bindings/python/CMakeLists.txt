@@ -27,6 +27,8 @@ set_target_properties(footfall_python PROPERTIES OUTPUT_NAME _footfall
 target_link_libraries(footfall_python PRIVATE footfall::core footfall::terrain footfall::planners
                       footfall::bench
                       footfall_warnings)
+target_compile_definitions(footfall_python PRIVATE
+  FOOTFALL_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 foreach(f __init__.py plot.py)
   configure_file(footfall/${f} ${FOOTFALL_PYTHON_DIR}/${f} COPYONLY)
 endforeach()

@@ -13,3 +13,21 @@ forward, y left, z up, metres and radians, world frame ``map``.
 
 from ._footfall import *  # noqa: F401,F403
 from ._footfall import __version__  # noqa: F401
+
+
+def data_path(relative=""):
+    """A path under footfall's data folder (suites, terrains, weights):
+    ``$FOOTFALL_DATA_DIR``, else the installed ``<prefix>/share/footfall``,
+    else the source tree's ``data/`` the module was built from."""
+    import os
+    from pathlib import Path
+
+    from ._footfall import _source_data_dir
+
+    if os.environ.get("FOOTFALL_DATA_DIR"):
+        root = Path(os.environ["FOOTFALL_DATA_DIR"])
+    else:
+        here = Path(__file__).resolve().parents  # <prefix>/lib/python3/dist-packages/footfall
+        installed = here[4] / "share" / "footfall" if len(here) > 4 else None
+        root = installed if installed and installed.is_dir() else Path(_source_data_dir)
+    return str(root / relative)

@@ -12,4 +12,5 @@ PYBIND11_MODULE(_footfall, m) {
   footfall::python::define_learning(m);
   footfall::python::define_planning(m);
   footfall::python::define_bench(m);
+  m.attr("_source_data_dir") = FOOTFALL_SOURCE_DATA_DIR;
 }
