@@ -10,6 +10,8 @@ option(FOOTFALL_BUILD_TESTS "Build the GoogleTest suites and register them with 
 option(FOOTFALL_BUILD_BENCHMARKS "Build the Google Benchmark micro-benchmarks" ON)
 option(FOOTFALL_WERROR "Treat compiler warnings as errors" OFF)
 option(FOOTFALL_BUILD_PYTHON "Build the Python module (pybind11)" ON)
+option(FOOTFALL_BUILD_CLI "Build the footfall command-line tool" ON)
+option(FOOTFALL_BUILD_FUZZERS "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -40,6 +42,10 @@ if(FOOTFALL_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+if(FOOTFALL_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
+endif()
+
 # ---- The installable package: find_package(footfall CONFIG REQUIRED) --------
 include(CMakePackageConfigHelpers)
 add_library(footfall_all INTERFACE)
@@ -59,7 +65,9 @@ install(TARGETS footfall_core footfall_terrain footfall_planners footfall_bench 
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS footfall RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(FOOTFALL_BUILD_CLI)
+  install(TARGETS footfall RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
 foreach(component lib terrain planners benchmarks/suite)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${component}/include/footfall
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

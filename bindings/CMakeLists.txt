@@ -1,4 +1,6 @@
-add_subdirectory(cli)
+if(FOOTFALL_BUILD_CLI)
+  add_subdirectory(cli)
+endif()
 if(FOOTFALL_BUILD_PYTHON)
   add_subdirectory(python)
 endif()

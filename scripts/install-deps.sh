@@ -9,7 +9,7 @@ packages=(
   nlohmann-json3-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   pybind11-dev python3-dev python3-minimal python3-pytest python3-numpy python3-matplotlib
-  ompl-demos clang-format clang-tidy
+  ompl-demos clang-format clang-tidy clang libclang-rt-14-dev
 )
 
 missing=()

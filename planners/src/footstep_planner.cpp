@@ -59,7 +59,10 @@ TraversabilityGrid TraversabilityGrid::from_footholds(const FootholdMap& map,
   const double radius = o.footprint_radius_m > 0.0
                             ? o.footprint_radius_m
                             : 0.5 * std::hypot(robot.body_length_m, robot.body_width_m);
-  const int r = static_cast<int>(std::ceil(radius / fg.cell_m));
+  // A footprint wider than the map (an absurd robot) samples off the map:
+  // clamp before the cast (found by fuzz_plan_request).
+  const int r = static_cast<int>(
+      std::min(std::ceil(radius / fg.cell_m), static_cast<double>(fg.nx) + fg.ny + 1.0));
   t.fraction_.assign(t.geometry_.cell_count(), 0.0F);
   t.cost_.assign(t.geometry_.cell_count(), std::numeric_limits<float>::infinity());
   for (int j = 0; j < t.geometry_.ny; ++j) {

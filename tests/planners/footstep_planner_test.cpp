@@ -183,6 +183,14 @@ TEST(FootstepPlanner, InvalidRequestsReturnAStatusAndAMessageNeverAThrow) {
     return std::make_shared<FootholdMap>(FootholdMap::from_heights(g));
   }();
   status(request(enclosed, {1.0, 0.0, 0.0}, {6.0, 0.0}), PlanStatus::kNoBodyPath, "no body path");
+  // Found by fuzz_plan_request: a finite but absurd body (1e200 m) overflowed
+  // the footprint's cell count (undefined behaviour, caught by UBSan's
+  // float-cast-overflow check in the asan preset). Nothing is traversable.
+  q = request(m, {1.0, 0.0, 0.0}, {6.0, 0.0});
+  q.robot.body_length_m = 1e200;
+  const PlanResult huge = planner.plan(q);
+  EXPECT_NE(huge.status, PlanStatus::kSuccess) << huge.message;
+  EXPECT_FALSE(huge.message.empty());
 }
 
 TEST(FootstepPlanner, FourThreadsPlanTheSameAsSerial) {
