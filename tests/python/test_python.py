@@ -103,6 +103,8 @@ def test_plan_result_arrays_and_statuses(flat):
     assert "success" in repr(r)
     off = footfall.FootstepPlanner().plan(request(fmap, (-5.0, 0.0, 0.0), (4.0, 1.0)))
     assert off.status == footfall.PlanStatus.invalid_request
+    assert off.cause == footfall.FailureCause.invalid_request
+    assert r.cause == footfall.FailureCause.none
     assert "off the map" in off.message
     doc = json.loads(footfall.FootstepPlanner.to_json(r, request(fmap, (1.0, 0.0, 0.0), (4.0, 1.0))))
     assert doc["status"] == "success"

@@ -54,6 +54,15 @@ void define_planning(py::module_& m) {
       .value("no_body_path", PlanStatus::kNoBodyPath)
       .value("invalid_request", PlanStatus::kInvalidRequest)
       .value("budget_exhausted", PlanStatus::kBudgetExhausted);
+  using planners::FailureCause;
+  {
+    py::enum_<FailureCause> causes(m, "FailureCause",
+                                   "Why a plan did not succeed (finer than PlanStatus).");
+    for (int k = 0; k <= static_cast<int>(FailureCause::kTimeBudget); ++k) {
+      const auto c = static_cast<FailureCause>(k);
+      causes.value(std::string(planners::to_string(c)).c_str(), c);
+    }
+  }
 
   py::class_<PyPlanRequest>(m, "PlanRequest", "A start pose, a goal and how to plan between them.")
       .def(py::init<>())
@@ -76,6 +85,7 @@ void define_planning(py::module_& m) {
 
   py::class_<PlanResult>(m, "PlanResult", "What a plan gives back; `status` says how it ended.")
       .def_readonly("status", &PlanResult::status)
+      .def_readonly("cause", &PlanResult::cause)
       .def_readonly("message", &PlanResult::message)
       .def_readonly("steps", &PlanResult::steps)
       .def_readonly("distance_to_goal", &PlanResult::distance_to_goal_m)
