@@ -12,8 +12,10 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -595,56 +597,60 @@ std::string ompl_log(const SuiteInfo& s, const std::vector<RunRow>& rows, double
 
 // ---- plots -----------------------------------------------------------------------
 
-std::string success_plot_png(const SuiteInfo& s, const std::vector<RunRow>& rows) {
+namespace {
+
+/// One bar per kind (then "all") × scorer; none where `bar` gives none.
+std::vector<std::vector<Bar>> bars_of(const SuiteInfo& s, const std::vector<RunRow>& rows,
+                                      const std::vector<std::string>& kinds,
+                                      const std::function<std::optional<Bar>(const Cell&)>& bar) {
   const auto m = cells(rows);
-  auto kinds = kinds_of(rows);
-  kinds.push_back("all");
-  const auto labels = labels_of(s);
   std::vector<std::vector<Bar>> bars;
   for (const auto& kind : kinds) {
     bars.emplace_back();
-    for (const auto& l : labels) {
+    for (const auto& l : labels_of(s)) {
       const auto it = m.find({kind, l});
-      if (it == m.end() || it->second.n == 0) {
-        bars.back().push_back({std::nan(""), 0, 0});
-        continue;
-      }
-      const Interval i = wilson_interval(it->second.successes, it->second.n);
-      bars.back().push_back(
-          {100.0 * it->second.successes / it->second.n, 100.0 * i.low, 100.0 * i.high});
+      const std::optional<Bar> b = it == m.end() ? std::nullopt : bar(it->second);
+      bars.back().push_back(b.value_or(Bar{std::nan(""), 0, 0}));
     }
   }
+  return bars;
+}
+
+std::vector<std::string> kinds_and_all(const std::vector<RunRow>& rows) {
+  auto kinds = kinds_of(rows);
+  kinds.push_back("all");
+  return kinds;
+}
+
+}  // namespace
+
+std::string success_plot_png(const SuiteInfo& s, const std::vector<RunRow>& rows) {
+  const auto kinds = kinds_and_all(rows);
+  const auto bars = bars_of(s, rows, kinds, [](const Cell& c) -> std::optional<Bar> {
+    if (c.n == 0) return std::nullopt;
+    const Interval i = wilson_interval(c.successes, c.n);
+    return Bar{100.0 * c.successes / c.n, 100.0 * i.low, 100.0 * i.high};
+  });
   return bar_chart("success rate per kind and scorer (95 % Wilson interval), suite " + s.name,
-                   "success %", kinds, labels, bars, 0.0, 100.0, 25.0);
+                   "success %", kinds, labels_of(s), bars, 0.0, 100.0, 25.0);
 }
 
 std::string margin_plot_png(const SuiteInfo& s, const std::vector<RunRow>& rows) {
-  const auto m = cells(rows);
-  auto kinds = kinds_of(rows);
-  kinds.push_back("all");
-  const auto labels = labels_of(s);
-  std::vector<std::vector<Bar>> bars;
+  const auto kinds = kinds_and_all(rows);
   double lo = 0.0, hi = 10.0;
-  for (const auto& kind : kinds) {
-    bars.emplace_back();
-    for (const auto& l : labels) {
-      const auto it = m.find({kind, l});
-      if (it == m.end() || it->second.min_margin.empty()) {
-        bars.back().push_back({std::nan(""), 0, 0});
-        continue;
-      }
-      const auto& v = it->second.min_margin;
-      const Bar b{1e3 * median(v), 1e3 * quantile(v, 0.25), 1e3 * quantile(v, 0.75)};
-      lo = std::min(lo, b.low);
-      hi = std::max(hi, b.high);
-      bars.back().push_back(b);
-    }
-  }
+  const auto bars = bars_of(s, rows, kinds, [&](const Cell& c) -> std::optional<Bar> {
+    if (c.min_margin.empty()) return std::nullopt;
+    const Bar b{1e3 * median(c.min_margin), 1e3 * quantile(c.min_margin, 0.25),
+                1e3 * quantile(c.min_margin, 0.75)};
+    lo = std::min(lo, b.low);
+    hi = std::max(hi, b.high);
+    return b;
+  });
   const double tick = hi - lo > 100 ? 25.0 : 10.0;
   lo = std::floor(lo / tick) * tick;
   hi = std::ceil(hi / tick) * tick;
-  return bar_chart("min margin per run [mm]: median and quartiles, suite " + s.name, "margin mm",
-                   kinds, labels, bars, lo, hi, tick);
+  return bar_chart("min margin per run (mm): median and quartiles, suite " + s.name, "margin (mm)",
+                   kinds, labels_of(s), bars, lo, hi, tick);
 }
 
 // ---- writing and merging -----------------------------------------------------------
