@@ -193,11 +193,13 @@ TEST(FootstepPlanner, InvalidRequestsReturnAStatusAndAMessageNeverAThrow) {
   EXPECT_FALSE(huge.message.empty());
 }
 
-TEST(FootstepPlanner, FourThreadsPlanTheSameAsSerial) {
+TEST(FootstepPlanner, EightThreadsOnOneMapPlanTheSameAsSerial) {
   const auto m = map('w');
   const std::vector<PlanRequest> requests{
       request(m, {1.0, -1.0, 0.0}, {6.0, -1.0}), request(m, {1.0, 2.0, 0.0}, {6.0, 2.0}),
-      request(m, {6.5, 2.0, 3.1}, {1.5, 2.2}), request(m, {2.0, 0.0, 0.5}, {3.0, 2.0})};
+      request(m, {6.5, 2.0, 3.1}, {1.5, 2.2}),   request(m, {2.0, 0.0, 0.5}, {3.0, 2.0}),
+      request(m, {1.0, -2.0, 0.2}, {6.5, 1.0}),  request(m, {6.5, -2.0, 3.0}, {1.5, -1.5}),
+      request(m, {2.5, 1.0, -0.3}, {6.0, 0.0}),  request(m, {1.5, 0.5, 0.0}, {6.5, 2.5})};
   const FootstepPlanner planner;
   std::vector<PlanResult> serial;
   for (const auto& q : requests) serial.push_back(planner.plan(q));
