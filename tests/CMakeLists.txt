@@ -62,7 +62,8 @@ if(NOT FOOTFALL_PYTHON3)
 endif()
 add_test(NAME cli_tests
          COMMAND ${FOOTFALL_PYTHON3} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-set_tests_properties(cli_tests PROPERTIES
+# The longest test first, so the others fill the second core beside it.
+set_tests_properties(cli_tests PROPERTIES COST 1000
   ENVIRONMENT "FOOTFALL_CLI=$<TARGET_FILE:footfall>;FOOTFALL_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
 add_subdirectory(readme)
 
