@@ -69,18 +69,6 @@ terrain::Terrain load_terrain_file(const std::string& file) {
   return terrain::Terrain::load_any(file);
 }
 
-std::shared_ptr<const Scorer> make_scorer(const std::string& name, const WeightsFile* weights,
-                                          const RobotModel& robot) {
-  if (name == "learned") {
-    if (weights == nullptr) throw Error("--scorer learned needs --weights FILE");
-    return std::make_shared<LearnedScorer>(learned_scorer(*weights));
-  }
-  if (name == "hand") return std::make_shared<HandTunedScorer>(robot);
-  if (name == "zero") return std::make_shared<ZeroScorer>();
-  if (name == "random") return std::make_shared<RandomScorer>();
-  throw Error("unknown scorer '" + name + "' (expected learned, hand, zero or random)");
-}
-
 StepModel make_model(const Args& args, ComRule rule, const RobotModel* robot_default,
                      const ActionGrid* grid_default) {
   StepModelConfig c;

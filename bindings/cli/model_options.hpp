@@ -30,11 +30,6 @@ std::vector<double> number_list(const Args& args, const std::string& name, std::
 /// height map (.json). @throws Error naming the file.
 terrain::Terrain load_terrain_file(const std::string& path);
 
-/// A scorer by name: learned (needs `weights`, which must outlive it), hand,
-/// zero or random. @throws Error for an unknown name or missing weights.
-std::shared_ptr<const Scorer> make_scorer(const std::string& name, const WeightsFile* weights,
-                                          const RobotModel& robot);
-
 /// A walk model. Without --terrain: flat ground and a straight path along +x
 /// from the origin. With it: the terrain's footholds, and a straight path from
 /// --start (default: 0.4 m in from the map's −x edge, mid-width, facing +x) to

@@ -101,14 +101,11 @@ WeightsFile train_navigation(const NavigationOptions& o, bool quiet) {
 }
 
 int compare_scorers(const CompareOptions& o, bool quiet, const std::string& json_path) {
-  const WeightsFile weights = load_weights(o.weights_path);
-  const auto learned = std::make_shared<LearnedScorer>(learned_scorer(weights));
+  const auto weights = std::make_shared<const WeightsFile>(load_weights(o.weights_path));
   const RobotModel robot;
-  const std::vector<std::pair<std::string, std::shared_ptr<const Scorer>>> scorers{
-      {"learned", learned},
-      {"hand", std::make_shared<HandTunedScorer>(robot)},
-      {"zero", std::make_shared<ZeroScorer>()},
-      {"random", std::make_shared<RandomScorer>()}};
+  std::vector<std::pair<std::string, std::shared_ptr<const Scorer>>> scorers;
+  for (const char* name : {"learned", "hand", "zero", "random"})
+    scorers.emplace_back(name, make_scorer(name, weights, robot));
   struct Case {
     terrain::TerrainKind kind;
     double difficulty;

@@ -92,10 +92,11 @@ int plan_command(std::span<char* const> argv) {
   q.max_time_s = a.number("time", 1e-3, 1e6);
   q.seed = a.seed("seed");
   const std::string scorer = a.str("scorer");
-  std::optional<WeightsFile> weights;
-  if (a.given("weights")) weights = load_weights(a.str("weights"));
-  if (scorer == "learned" && !weights) weights = load_weights(default_weights_path());
-  q.scorer = make_scorer(scorer, weights ? &*weights : nullptr, q.robot);
+  std::shared_ptr<const WeightsFile> weights;
+  if (a.given("weights") || scorer == "learned")
+    weights = std::make_shared<const WeightsFile>(
+        load_weights(a.given("weights") ? a.str("weights") : default_weights_path()));
+  q.scorer = make_scorer(scorer, weights, q.robot);
   const terrain::Terrain t = load_terrain_file(a.str("terrain"));
   const auto map = std::make_shared<FootholdMap>(t.sample(sample_options(a, q.robot.grid_cell_m)));
   q.map = map;

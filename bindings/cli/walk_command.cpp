@@ -58,17 +58,18 @@ int walk_command(std::span<char* const> argv) {
     return 0;
   }
   const std::string scorer_name = a.str("scorer");
-  std::optional<WeightsFile> weights;
-  if (a.given("weights")) weights = load_weights(a.str("weights"));
+  std::shared_ptr<const WeightsFile> weights;
+  if (a.given("weights"))
+    weights = std::make_shared<const WeightsFile>(load_weights(a.str("weights")));
   if (scorer_name == "learned" && !weights)
     throw Error("footfall walk --scorer learned needs --weights FILE");
-  const ComRule rule = a.given("com")        ? com_rule_from_string(a.str("com"))
-                       : weights.has_value() ? weights->com_rule
-                                             : ComRule::kIncentre;
+  const ComRule rule = a.given("com") ? com_rule_from_string(a.str("com"))
+                       : weights      ? weights->com_rule
+                                      : ComRule::kIncentre;
   const StepModel model =
       make_model(a, rule, weights ? &weights->robot : nullptr, weights ? &weights->grid : nullptr);
   const std::shared_ptr<const Scorer> scorer =
-      make_scorer(scorer_name, weights ? &*weights : nullptr, model.config().robot);
+      make_scorer(scorer_name, weights, model.config().robot);
   const WalkResult w =
       walk(model, *scorer,
            WalkOptions{.max_steps = static_cast<int>(a.integer("steps", 0, 100'000'000)),

@@ -281,7 +281,7 @@ PlanResult FootstepPlanner::plan(const PlanRequest& q) const {
     r.message = "the step budget ran out";
     // Progress is the arclength along the body path: a U-turn moves away
     // from the goal while it follows its arc.
-    double best_progress = model.path().project(s.stance.body.p_WB.head<2>()).arclength_m;
+    double best_progress = s.path.arclength_m;
     int best_step = 0;
     while (true) {
       if ((s.stance.body.p_WB.head<2>() - q.goal).norm() <= q.goal_tolerance_m) {
@@ -325,9 +325,8 @@ PlanResult FootstepPlanner::plan(const PlanRequest& q) const {
       r.footsteps.push_back(
           {leg, s.stance.foot(leg), normal_at(*q.map, s.stance.foot(leg)), r.steps});
       record_state(s, r);
-      const double progress = model.path().project(s.stance.body.p_WB.head<2>()).arclength_m;
-      if (progress > best_progress + 0.01) {
-        best_progress = progress;
+      if (s.path.arclength_m > best_progress + 0.01) {
+        best_progress = s.path.arclength_m;
         best_step = r.steps;
       }
     }

@@ -123,14 +123,6 @@ std::string or_dash(double v, const char* format) {
   return s.empty() ? "–" : s;
 }
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot read '" + path + "'");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // ---- plots ---------------------------------------------------------------------
 
 constexpr std::array<io::Rgb, 8> kPalette{{{31, 119, 180},
@@ -153,11 +145,9 @@ std::string bar_chart(const std::string& title, const std::string& y_label,
                       const std::vector<std::vector<Bar>>& bars, double y_min, double y_max,
                       double tick) {
   const int bar_w = 16, gap = 28, left = 60, right = 20, top = 40, plot_h = 260, bottom = 40;
-  const int group_w = std::max(static_cast<int>(series.size()) * bar_w + gap,
-                               io::Image::text_width(groups.empty() ? "" : groups[0]) + 8);
-  int widest = group_w;
-  for (const auto& g : groups) widest = std::max(widest, io::Image::text_width(g) + 8);
-  const int gw = widest;
+  // A group is as wide as its bars or its label, whichever is wider.
+  int gw = static_cast<int>(series.size()) * bar_w + gap;
+  for (const auto& g : groups) gw = std::max(gw, io::Image::text_width(g) + 8);
   const int legend_w = 160;
   const int width = left + static_cast<int>(groups.size()) * gw + right + legend_w;
   const int height = top + plot_h + bottom;
@@ -684,12 +674,16 @@ json info_json(const SuiteInfo& s, const Shard& shard, int threads, double secon
           {"pictures", pictures}};
 }
 
-void write_all(const std::string& dir, const SuiteInfo& s, const std::vector<RunRow>& in_rows,
-               const std::vector<std::string>& pictures, const Shard& shard, int threads,
-               double seconds) {
+void make_output_folder(const std::string& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw Error("output folder '" + dir + "': " + ec.message());
+}
+
+/// Everything but the plan pictures, into an existing folder.
+void write_all(const std::string& dir, const SuiteInfo& s, const std::vector<RunRow>& in_rows,
+               const std::vector<std::string>& pictures, const Shard& shard, int threads,
+               double seconds) {
   const std::string csv = runs_csv(in_rows);
   // Everything else is computed from the rows as runs.csv holds them, so a
   // merge of shards writes what one unsharded run writes.
@@ -710,9 +704,7 @@ void write_all(const std::string& dir, const SuiteInfo& s, const std::vector<Run
 
 void write_outputs(const std::string& dir, const SuiteInfo& s, const BenchResult& r,
                    const Shard& shard, int threads) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw Error("output folder '" + dir + "': " + ec.message());
+  make_output_folder(dir);
   std::vector<std::string> pictures;
   for (const Picture& p : r.pictures) {
     io::write_file_atomic((fs::path(dir) / p.file).string(), p.png);
@@ -735,7 +727,7 @@ void merge_outputs(const std::vector<std::string>& dirs, const std::string& out_
     const std::string info_path = (fs::path(dir) / "bench.json").string();
     json j;
     try {
-      j = json::parse(read_file(info_path));
+      j = json::parse(io::read_file(info_path, "bench output"));
     } catch (const json::exception& e) {
       throw Error("bench merge: '" + info_path + "' is not valid JSON (" + e.what() + ")");
     } catch (const Error&) {
@@ -783,7 +775,7 @@ void merge_outputs(const std::vector<std::string>& dirs, const std::string& out_
       throw Error(m.rfind("bench merge", 0) == 0 ? m : "bench merge: '" + dir + "' " + m);
     }
     const std::string csv_path = (fs::path(dir) / "runs.csv").string();
-    auto part = parse_runs_csv(read_file(csv_path), csv_path);
+    auto part = parse_runs_csv(io::read_file(csv_path, "bench output"), csv_path);
     rows.insert(rows.end(), std::make_move_iterator(part.begin()),
                 std::make_move_iterator(part.end()));
   }
@@ -799,17 +791,13 @@ void merge_outputs(const std::vector<std::string>& dirs, const std::string& out_
   if (rows.size() != s.total_runs)
     throw Error("bench merge: " + std::to_string(rows.size()) + " runs, the suite has " +
                 std::to_string(s.total_runs));
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (ec) throw Error("output folder '" + out_dir + "': " + ec.message());
-  std::sort(pictures.begin(), pictures.end(),
-            [](const auto& a, const auto& b) { return a.second < b.second; });
+  make_output_folder(out_dir);
   std::vector<std::string> files;
-  std::map<std::string, std::string> by_file;
+  std::map<std::string, std::string> by_file;  // sorted by name, as write_outputs lists them
   for (const auto& [dir, file] : pictures) by_file[file] = dir;
   for (const auto& [file, dir] : by_file) {
     io::write_file_atomic((fs::path(out_dir) / file).string(),
-                          read_file((fs::path(dir) / file).string()));
+                          io::read_file((fs::path(dir) / file).string(), "bench picture"));
     files.push_back(file);
   }
   // The pictures in run order, as an unsharded run lists them.

@@ -6,14 +6,13 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <set>
-#include <sstream>
 
 #include "footfall/error.hpp"
+#include "footfall/io/atomic_file.hpp"
 #include "footfall/learning/weights_io.hpp"
 #include "footfall/model/rng.hpp"
 #include "footfall/model/robot_model.hpp"
@@ -86,16 +85,6 @@ std::vector<double> numbers(const Where& w, const json& j, const std::string& fi
 std::string resolve(const std::string& base_dir, const std::string& p) {
   if (p.empty() || fs::path(p).is_absolute() || base_dir.empty()) return p;
   return (fs::path(base_dir) / p).lexically_normal().string();
-}
-
-std::string read_text(const std::string& path, const std::string& what) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw Error(what + " '" + path + "': no such file");
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  if (!in && !in.eof()) throw Error(what + " '" + path + "': cannot be read");
-  return s.str();
 }
 
 json parse_json(const std::string& text, const std::string& what) {
@@ -230,7 +219,7 @@ Shard parse_shard(const std::string& text) {
 }
 
 Suite load_suite(const std::string& path) {
-  const std::string text = read_text(path, "suite");
+  const std::string text = io::read_file(path, "suite");
   Suite s = parse_suite(text, fs::path(path).parent_path().string(), "suite '" + path + "'");
   s.path = path;
   return s;
@@ -394,7 +383,7 @@ Suite parse_suite(const std::string& text, const std::string& base_dir, const st
       // Entries of a terrain manifest (data/terrains/manifest.json), by name or kind.
       const std::string mpath = resolve(base_dir, string(w, e.at("manifest"), field + ".manifest"));
       const json m =
-          parse_json(read_text(mpath, "terrain manifest"), "terrain manifest '" + mpath + "'");
+          parse_json(io::read_file(mpath, "terrain manifest"), "terrain manifest '" + mpath + "'");
       const Where mw{"terrain manifest '" + mpath + "'"};
       if (!m.is_object() || !m.contains("terrains") || !m.at("terrains").is_array())
         mw.fail("terrains", "must be an array");
@@ -563,22 +552,17 @@ BenchResult run_suite(const Suite& s, const BenchOptions& o) {
   for (const Run& r : expand(s))
     if (o.shard.contains(r.id)) runs.push_back(r);
 
-  // Weights: one file per learned scorer, kept alive for the scorer.
-  std::vector<std::unique_ptr<WeightsFile>> weights;
+  // One scorer per spec; the hand-tuned one depends on the robot, so it is
+  // built per terrain below.
   std::vector<std::shared_ptr<const Scorer>> scorers;
-  for (const ScorerSpec& spec : s.scorers) {
-    if (spec.type == "learned") {
-      weights.push_back(std::make_unique<WeightsFile>(load_weights(spec.weights_path)));
-      const WeightsFile& w = *weights.back();
-      scorers.push_back(std::make_shared<LearnedScorer>(learned_scorer(w)));
-    } else if (spec.type == "zero") {
-      scorers.push_back(std::make_shared<ZeroScorer>());
-    } else if (spec.type == "random") {
-      scorers.push_back(std::make_shared<RandomScorer>());
-    } else {
-      scorers.push_back(nullptr);  // hand-tuned: built per robot below
-    }
-  }
+  for (const ScorerSpec& spec : s.scorers)
+    scorers.push_back(spec.type == "hand" ? nullptr
+                                          : make_scorer(spec.type,
+                                                        spec.type == "learned"
+                                                            ? std::make_shared<const WeightsFile>(
+                                                                  load_weights(spec.weights_path))
+                                                            : nullptr,
+                                                        RobotModel{}));
 
   // Terrains this shard needs, read and sampled once, in parallel.
   std::vector<char> needed(s.terrains.size(), 0);
@@ -592,7 +576,7 @@ BenchResult run_suite(const Suite& s, const BenchOptions& o) {
   parallel_for(to_load.size(), o.threads, [&](std::size_t i) {
     const std::size_t t = to_load[i];
     robots[t] = robot_preset(s.terrains[t].robot);
-    hand[t] = std::make_shared<HandTunedScorer>(robots[t]);
+    hand[t] = make_scorer("hand", nullptr, robots[t]);
     try {
       maps[t] = load_map(s.terrains[t], robots[t].grid_cell_m);
     } catch (const Error& e) {

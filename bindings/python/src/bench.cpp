@@ -1,16 +1,15 @@
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
 
-#include <fstream>
 #include <mutex>
 #include <optional>
-#include <sstream>
 #include <string>
 
 #include "bindings.hpp"
 #include "footfall/bench/outputs.hpp"
 #include "footfall/bench/suite.hpp"
 #include "footfall/error.hpp"
+#include "footfall/io/atomic_file.hpp"
 
 namespace footfall::python {
 
@@ -170,12 +169,9 @@ void define_bench(py::module_& m) {
   m.def(
       "read_runs",
       [](const std::string& path) {
-        std::ifstream in(path, std::ios::binary);
-        if (!in) throw Error("runs file '" + path + "': cannot be read");
-        std::ostringstream s;
-        s << in.rdbuf();
         py::list rows;
-        for (const auto& row : bench::parse_runs_csv(s.str(), path)) rows.append(row_dict(row));
+        for (const auto& row : bench::parse_runs_csv(io::read_file(path, "runs file"), path))
+          rows.append(row_dict(row));
         return rows;
       },
       py::arg("path"), "The rows of a runs.csv, as run_suite gives them.");

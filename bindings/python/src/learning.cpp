@@ -10,28 +10,10 @@
 #include "footfall/learning/trainer.hpp"
 #include "footfall/learning/walker.hpp"
 #include "footfall/learning/weights_io.hpp"
-#include "learning_types.hpp"
 
 namespace footfall::python {
 
 namespace {
-
-/// A learned scorer that owns its weights, so Python may drop them.
-class OwningLearnedScorer final : public Scorer {
- public:
-  explicit OwningLearnedScorer(std::shared_ptr<const WeightsFile> w)
-      : weights_(std::move(w)), inner_(learned_scorer(*weights_)) {}
-
- protected:
-  double do_score(const State& from, const Transition& t) const override {
-    return inner_.score(from, t);
-  }
-  std::string_view do_name() const override { return "learned"; }
-
- private:
-  std::shared_ptr<const WeightsFile> weights_;
-  LearnedScorer inner_;
-};
 
 StepModel walk_model(std::shared_ptr<const FootholdMap> map, const RobotModel& robot,
                      const std::string& com, const std::string& grid, const Eigen::Vector2d& start,
@@ -46,19 +28,6 @@ StepModel walk_model(std::shared_ptr<const FootholdMap> map, const RobotModel& r
 }
 
 }  // namespace
-
-std::shared_ptr<const Scorer> scorer_by_name(const std::string& name,
-                                             std::shared_ptr<const WeightsFile> weights,
-                                             const RobotModel& robot) {
-  if (name == "learned") {
-    if (!weights) throw Error("scorer 'learned' needs weights");
-    return std::make_shared<OwningLearnedScorer>(std::move(weights));
-  }
-  if (name == "hand") return std::make_shared<HandTunedScorer>(robot);
-  if (name == "zero") return std::make_shared<ZeroScorer>();
-  if (name == "random") return std::make_shared<RandomScorer>();
-  throw Error("unknown scorer '" + name + "' (expected learned, hand, zero or random)");
-}
 
 void define_learning(py::module_& m) {
   py::class_<WeightsFile, std::shared_ptr<WeightsFile>>(
@@ -131,7 +100,7 @@ void define_learning(py::module_& m) {
          const RobotModel& robot, std::uint64_t seed) {
         const StepModel model =
             walk_model(map, weights ? weights->robot : robot, com, "seed70", start, goal);
-        const auto s = scorer_by_name(scorer, weights, model.config().robot);
+        const auto s = make_scorer(scorer, weights, model.config().robot);
         WalkResult w;
         {
           py::gil_scoped_release release;

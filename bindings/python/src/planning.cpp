@@ -5,8 +5,8 @@
 #include <memory>
 
 #include "bindings.hpp"
+#include "footfall/learning/weights_io.hpp"
 #include "footfall/planners/footstep_planner.hpp"
-#include "learning_types.hpp"
 
 namespace footfall::python {
 
@@ -34,7 +34,7 @@ struct PyPlanRequest {
     q.goal_tolerance_m = goal_tolerance;
     q.robot = robot;
     q.com_rule = com_rule_from_string(com);
-    q.scorer = scorer_by_name(scorer, weights, robot);
+    q.scorer = make_scorer(scorer, weights, robot);
     q.max_steps = max_steps;
     q.max_time_s = max_time;
     q.seed = seed;

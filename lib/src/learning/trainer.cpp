@@ -74,11 +74,11 @@ struct EpisodeRunner {
       if (!update(
               td_error(chosen.reward, v_next, state.value.value(phi_s), options.gamma, terminal)))
         return -1;
-      if (terminal) return goal ? step + 1 : step;
-      // Arriving ends the episode like the step cap does: the update above
-      // bootstrapped. Treating the goal as terminal (V = 0) would teach the
-      // value to avoid it, since every stable step earns a positive margin.
+      // Arriving ends the episode. Without a step cost the update above
+      // bootstrapped, as at the step cap: a terminal goal (V = 0) would teach
+      // the value to avoid it, since every stable step earns a positive margin.
       if (goal) return step + 1;
+      if (terminal) return step;
       s = chosen.next;
       phi_s = phi_next;
     }

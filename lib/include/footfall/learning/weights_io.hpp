@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -37,6 +38,13 @@ struct WeightsFile {
 /// The weights' learned scorer: their γ and target, and their training's
 /// fall reward as the value floor. Holds a reference: `w` must outlive it.
 LearnedScorer learned_scorer(const WeightsFile& w);
+
+/// A scorer by name: "learned" (its weights shared, so it stays valid when
+/// the caller lets them go), "hand" (for `robot`), "zero" or "random".
+/// @throws Error for an unknown name, or "learned" without weights.
+std::shared_ptr<const Scorer> make_scorer(std::string_view name,
+                                          std::shared_ptr<const WeightsFile> weights,
+                                          const RobotModel& robot);
 
 /// The format's name and version, written into every file.
 inline constexpr std::string_view kWeightsFormat = "footfall.weights";
