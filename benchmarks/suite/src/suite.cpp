@@ -307,7 +307,12 @@ Suite parse_suite(const std::string& text, const std::string& base_dir, const st
   const json& terrains = member(w, j, "top level", "terrains");
   if (!terrains.is_array() || terrains.empty()) w.fail("terrains", "must be a non-empty array");
   std::set<std::string> names;
-  const auto add = [&](TerrainCase t, const std::string& field) {
+  // Checks a terrain, draws its pairs (the entry's "pairs", with `given` from
+  // a manifest entry) and appends it.
+  const auto add = [&](TerrainCase t, const json& entry, const std::string& field,
+                       const std::vector<StartGoal>& given) {
+    t.pairs =
+        pairs_of(w, member(w, entry, field, "pairs"), field + ".pairs", s.terrains.size(), given);
     check_name(w, field + ".name", t.name);
     check_name(w, field + ".kind", t.kind);
     try {
@@ -355,30 +360,31 @@ Suite parse_suite(const std::string& text, const std::string& base_dir, const st
           g.contains("seed") ? static_cast<std::uint64_t>(integer(
                                    w, g.at("seed"), field + ".generate.seed", 0, (1LL << 62)))
                              : 1;
-      for (const std::string& kind : kinds)
+      const terrain::SampleOptions sample =
+          sample_options(w, e.value("sample", json()), field + ".sample");
+      for (const std::string& kind : kinds) {
+        terrain::GeneratorOptions o;
+        try {
+          o.kind = terrain::terrain_kind_from_string(kind);
+        } catch (const Error& err) {
+          w.fail(field + ".generate", err.what());
+        }
+        o.seed = gseed;
         for (double d : difficulties) {
-          TerrainCase t;
-          terrain::GeneratorOptions o;
-          try {
-            o.kind = terrain::terrain_kind_from_string(kind);
-          } catch (const Error& err) {
-            w.fail(field + ".generate", err.what());
-          }
           o.difficulty = d;
-          o.seed = gseed;
           char name[64];
           std::snprintf(name, sizeof name, "%s_d%02d", kind.c_str(),
                         static_cast<int>(std::lround(d * 10)));
+          TerrainCase t;
           t.name = name;
           t.kind = kind;
           t.difficulty = d;
           t.generator = o;
           t.robot = robot;
-          t.sample = sample_options(w, e.value("sample", json()), field + ".sample");
-          t.pairs =
-              pairs_of(w, member(w, e, field, "pairs"), field + ".pairs", s.terrains.size(), {});
-          add(std::move(t), field);
+          t.sample = sample;
+          add(std::move(t), e, field, {});
         }
+      }
     } else if (e.contains("manifest")) {
       // Entries of a terrain manifest (data/terrains/manifest.json), by name or kind.
       const std::string mpath = resolve(base_dir, string(w, e.at("manifest"), field + ".manifest"));
@@ -412,16 +418,16 @@ Suite parse_suite(const std::string& text, const std::string& base_dir, const st
         c.file = (mdir / string(mw, member(mw, t, mf, "file"), mf + ".file"))
                      .lexically_normal()
                      .string();
-        c.robot = e.contains("robot")   ? robot
-                  : t.contains("robot") ? string(mw, t.at("robot"), mf + ".robot")
-                                        : robot;
-        c.sample = sample_options(mw, t.value("sample", json()), mf + ".sample");
-        if (e.contains("sample")) c.sample = sample_options(w, e.at("sample"), field + ".sample");
+        // The suite entry's robot and sampling win over the manifest's.
+        c.robot = !e.contains("robot") && t.contains("robot")
+                      ? string(mw, t.at("robot"), mf + ".robot")
+                      : robot;
+        c.sample = e.contains("sample")
+                       ? sample_options(w, e.at("sample"), field + ".sample")
+                       : sample_options(mw, t.value("sample", json()), mf + ".sample");
         std::vector<StartGoal> given;
         if (t.contains("start") && t.contains("goal")) given.push_back(start_goal(mw, t, mf));
-        c.pairs =
-            pairs_of(w, member(w, e, field, "pairs"), field + ".pairs", s.terrains.size(), given);
-        add(std::move(c), field);
+        add(std::move(c), e, field, given);
       }
       for (const auto& n : wanted_names)
         if (!found.count(n)) w.fail(field + ".names", "'" + n + "' is not in " + mpath);
@@ -437,8 +443,7 @@ Suite parse_suite(const std::string& text, const std::string& base_dir, const st
         c.difficulty = number(w, e.at("difficulty"), field + ".difficulty", 0.0, 1.0);
       c.robot = robot;
       c.sample = sample_options(w, e.value("sample", json()), field + ".sample");
-      c.pairs = pairs_of(w, member(w, e, field, "pairs"), field + ".pairs", s.terrains.size(), {});
-      add(std::move(c), field);
+      add(std::move(c), e, field, {});
     } else {
       w.fail(field, "needs 'generate', 'manifest' or 'file'");
     }
