@@ -37,6 +37,26 @@ TEST(Policy, EpsilonOneExploresAndEpsilonZeroNever) {
   EXPECT_FALSE(choose_action(model, s, scorer, {.epsilon = 0.0}, rng, chosen, scratch).explored);
 }
 
+TEST(Policy, ExcludedActionsAreNeverChosen) {
+  const StepModel model = flat_model(ComRule::kIncentre);
+  const State s = model.start().next;
+  const ZeroScorer scorer;
+  Transition chosen, scratch;
+  Rng rng(1);
+  const int best = choose_action(model, s, scorer, {}, rng, chosen, scratch).action;
+  ASSERT_GE(best, 0);
+  std::bitset<kMaxActions> excluded;
+  excluded.set(static_cast<std::size_t>(best));
+  const Choice other =
+      choose_action(model, s, scorer, {.excluded = &excluded}, rng, chosen, scratch);
+  ASSERT_GE(other.action, 0);
+  EXPECT_NE(other.action, best);
+  EXPECT_EQ(chosen.action, other.action);
+  excluded.set();
+  EXPECT_EQ(choose_action(model, s, scorer, {.excluded = &excluded}, rng, chosen, scratch).action,
+            -1);
+}
+
 TEST(Policy, NoFeasibleActionMeansStuck) {
   StepModelConfig c;
   c.grid = ActionGrid{.columns = 1, .rows = 1, .first_row = 20, .cell_m = 0.05};  // 1 m step

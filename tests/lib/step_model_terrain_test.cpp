@@ -65,9 +65,11 @@ TEST(StepModelTerrain, EveryFeasibleStepLandsOnAValidCell) {
     for (int a = 0; a < model.action_count(); ++a) {
       if (model.step(s, a, t) == StepOutcome::kInfeasible) {
         ++masked;
+        EXPECT_NE(t.masked_by, MaskReason::kNone);
         continue;
       }
       ++feasible;
+      EXPECT_EQ(t.masked_by, MaskReason::kNone);
       const Leg leg = s.stance.next_leg;
       const Eigen::Vector3d f = t.next.stance.foot(leg);
       const FootholdCell* c = map->at(f.x(), f.y());
@@ -95,6 +97,18 @@ TEST(StepModelTerrain, StepsHigherThanTheRobotCanTakeAreMasked) {
   for (int a = 0; a < model.action_count(); ++a) {
     if (model.step(s, a, t) == StepOutcome::kInfeasible) continue;
     EXPECT_LT(t.next.stance.foot(s.stance.next_leg).z(), 0.01);
+  }
+  {
+    // LH lifts first; after it, LF's targets on the wall say why they are masked.
+    int a = 0;
+    while (model.step(s, a, t) != StepOutcome::kStable) ++a;
+    const State lf = t.next;
+    ASSERT_EQ(lf.stance.next_leg, Leg::kLF);
+    int too_high = 0;
+    for (int b = 0; b < model.action_count(); ++b)
+      too_high += model.step(lf, b, t) == StepOutcome::kInfeasible &&
+                  t.masked_by == MaskReason::kStepTooHigh;
+    EXPECT_GT(too_high, 0);
   }
   // The same map with a small step is climbable.
   const StepModel low = terrain_model(step_map(0.78, 0.5F * robot.max_step_height_m));

@@ -87,6 +87,57 @@ TEST(StepModel, TargetsOutOfReachAreMasked) {
   Transition t;
   EXPECT_EQ(model.step(s, 69, t), StepOutcome::kInfeasible);
   EXPECT_EQ(t.action, 69);
+  EXPECT_EQ(t.masked_by, MaskReason::kSwingOutOfReach);
+  EXPECT_EQ(to_string(t.masked_by), "swing_out_of_reach");
+  ASSERT_EQ(model.step(s, 2, t), StepOutcome::kStable);  // 10 cm straight ahead
+  EXPECT_EQ(t.masked_by, MaskReason::kNone);
+}
+
+TEST(StepModel, AFootCrossingToTheOtherSideIsMaskedOnlyWhenAskedTo) {
+  // A wide grid (±12 cm aside): LH, which lifts first, can reach toward the
+  // body's centre line.
+  StepModelConfig c;
+  c.grid = ActionGrid{.columns = 9, .rows = 16, .first_row = -3, .cell_m = 0.03};
+  const StepModel free = flat_model(ComRule::kIncentre, c);
+  c.keep_feet_on_their_side = true;
+  const StepModel sided = flat_model(ComRule::kIncentre, c);
+  const State s = free.start().next;
+  ASSERT_EQ(s.stance.next_leg, Leg::kLH);
+  Transition t, u;
+  int crossing = 0, kept = 0;
+  for (int a = 0; a < free.action_count(); ++a) {
+    const bool was_feasible = free.step(s, a, t) != StepOutcome::kInfeasible;
+    const bool is_feasible = sided.step(s, a, u) != StepOutcome::kInfeasible;
+    if (was_feasible && !is_feasible) {
+      ++crossing;
+      EXPECT_EQ(u.masked_by, MaskReason::kFeetCrossSides) << a;
+      // A foot did cross (the moved one, or another as the body turned):
+      // it lies less than the side margin on its own side of the body.
+      const double margin = c.min_side_fraction * 0.5 * c.robot.body_width_m;
+      bool crossed = false;
+      for (Leg leg : kLegs) {
+        const double y = foot_B(t.next.stance, t.next.R_WB, leg).y();
+        crossed = crossed || (is_left(leg) ? y < margin : y > -margin);
+      }
+      EXPECT_TRUE(crossed) << a;
+    }
+    EXPECT_FALSE(is_feasible && !was_feasible) << a;  // the check only removes
+    kept += is_feasible;
+  }
+  EXPECT_GT(crossing, 0);
+  EXPECT_GT(kept, 0);
+}
+
+TEST(StepModel, AStartYawOffsetTurnsTheStartAndNothingElse) {
+  StepModelConfig c;
+  c.start_yaw_offset_rad = 0.5;
+  const StepModel turned = flat_model(ComRule::kIncentre, c);
+  const StepModel straight = flat_model(ComRule::kIncentre);
+  const State a = turned.start().next, b = straight.start().next;
+  EXPECT_NEAR(a.stance.body.yaw_rad - b.stance.body.yaw_rad, 0.5, 1e-12);
+  EXPECT_NEAR(a.e2_rad, 0.5, 1e-9);
+  c.start_yaw_offset_rad = std::nan("");
+  EXPECT_THROW(flat_model(ComRule::kIncentre, c), Error);
 }
 
 TEST(StepModel, AFallIsTerminalWithTheFallReward) {

@@ -43,6 +43,8 @@ Choice choose_among(const StepModel& model, const State& s, const Scorer& scorer
   int ties = 0;
   for (int k = 0; k < n; ++k) {
     const int a = candidate(k);
+    if (options.excluded != nullptr && options.excluded->test(static_cast<std::size_t>(a)))
+      continue;
     if (model.step(s, a, *cur, pass) == StepOutcome::kInfeasible) continue;
     ++choice.feasible;
     bool take = false;

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "footfall/error.hpp"
+#include "footfall/name_table.hpp"
 
 namespace footfall {
 
@@ -18,7 +19,14 @@ Eigen::Vector2d heading_of(const BodyPose& body, const Eigen::Matrix3d& R_WB) {
   return {std::cos(body.yaw_rad), std::sin(body.yaw_rad)};
 }
 
+constexpr NameTable<MaskReason, kMaskReasonCount> kMaskReasons{
+    "mask reason",
+    {"none", "no_foothold", "step_too_high", "swing_out_of_reach", "stance_out_of_reach",
+     "feet_cross_sides"}};
+
 }  // namespace
+
+std::string_view to_string(MaskReason reason) { return kMaskReasons.name(reason); }
 
 StepModel::StepModel(StepModelConfig config, ReferencePath path)
     : config_(std::move(config)), path_(std::move(path)), reach_(config_.robot) {
@@ -40,6 +48,7 @@ StepModel::StepModel(StepModelConfig config, ReferencePath path)
                  config_.goal_tolerance_m);
   FOOTFALL_CHECK(config_.min_side_fraction >= 0.0 && config_.min_side_fraction < 1.0,
                  config_.min_side_fraction);
+  FOOTFALL_CHECK(std::isfinite(config_.start_yaw_offset_rad), config_.start_yaw_offset_rad);
 }
 
 bool StepModel::legs_reach(const Stance& stance, const Eigen::Matrix3d& R_WB) const {
@@ -86,21 +95,30 @@ bool StepModel::shift_com(const std::array<Eigen::Vector3d, 4>& feet, Leg next_l
   out.com_fell_back = false;
   if (!solve_at(target)) {
     // Fallback: the reachable point nearest the target along the shift.
-    if (!reachable_at(from_xy)) return false;
+    if (!reachable_at(from_xy)) {
+      out.masked_by = MaskReason::kStanceOutOfReach;
+      return false;
+    }
     double lo = 0.0, hi = 1.0;
     for (int i = 0; i < kFallbackIterations; ++i) {
       const double mid = 0.5 * (lo + hi);
       (reachable_at(from_xy + mid * (target - from_xy)) ? lo : hi) = mid;
     }
     out.com_fell_back = true;
-    if (!solve_at(from_xy + lo * (target - from_xy))) return false;
+    if (!solve_at(from_xy + lo * (target - from_xy))) {
+      out.masked_by = MaskReason::kStanceOutOfReach;
+      return false;
+    }
   }
   // Feet on their own side of the body (a turn must not cross the legs).
   if (config_.keep_feet_on_their_side) {
     const double min_y = config_.min_side_fraction * 0.5 * config_.robot.body_width_m;
     for (Leg leg : kLegs) {
       const double y = foot_B(next.stance, next.R_WB, leg).y();
-      if (is_left(leg) ? y < min_y : y > -min_y) return false;
+      if (is_left(leg) ? y < min_y : y > -min_y) {
+        out.masked_by = MaskReason::kFeetCrossSides;
+        return false;
+      }
     }
   }
   complete_state(path_, next);
@@ -144,12 +162,13 @@ Transition StepModel::start(const Eigen::Vector2d& p_W_xy, double yaw_rad) const
 Transition StepModel::start() const {
   const auto& pts = path_.points();
   const Eigen::Vector2d d = pts[1] - pts[0];
-  return start(pts[0], std::atan2(d.y(), d.x()));
+  return start(pts[0], std::atan2(d.y(), d.x()) + config_.start_yaw_offset_rad);
 }
 
 StepOutcome StepModel::step(const State& s, int a, Transition& out, StepPass pass) const {
   out.action = a;
   out.outcome = StepOutcome::kInfeasible;
+  out.masked_by = MaskReason::kNoFoothold;
   const Leg leg = s.stance.next_leg;
   const Eigen::Vector2d d_B = config_.grid.offset_B_unchecked(a);
   const Eigen::Vector2d u = heading_of(s.stance.body, s.R_WB);
@@ -162,18 +181,25 @@ StepOutcome StepModel::step(const State& s, int a, Transition& out, StepPass pas
     const double z_before = target.z();
     if (!ground_at(target, out.next.ground[index(leg)])) return out.outcome;
     out.next.step_dz_m = target.z() - z_before;
-    if (std::abs(out.next.step_dz_m) > config_.robot.max_step_height_m) return out.outcome;
+    if (std::abs(out.next.step_dz_m) > config_.robot.max_step_height_m) {
+      out.masked_by = MaskReason::kStepTooHigh;
+      return out.outcome;
+    }
   }
 
   // The swing leg must reach its target from the body pose before the shift.
   const Eigen::Vector2d h = config_.robot.hip_B(leg);
   const Eigen::Vector3d p_WH = s.stance.body.p_WB + s.R_WB * Eigen::Vector3d(h.x(), h.y(), 0.0);
-  if (!reach_.reachable(s.R_WB.transpose() * (target - p_WH))) return out.outcome;
+  if (!reach_.reachable(s.R_WB.transpose() * (target - p_WH))) {
+    out.masked_by = MaskReason::kSwingOutOfReach;
+    return out.outcome;
+  }
 
   std::array<Eigen::Vector3d, 4> feet = s.stance.p_WF;
   feet[index(leg)] = target;
   if (!shift_com(feet, next_in_sequence(leg), s.stance.body.p_WB.head<2>(), out, pass))
     return out.outcome;
+  out.masked_by = MaskReason::kNone;
   out.outcome = is_fall(out.next, config_.reward) ? StepOutcome::kFall : StepOutcome::kStable;
   out.reward = step_reward(out.next, config_.reward);
   if (config_.reward.progress_per_m != 0.0)

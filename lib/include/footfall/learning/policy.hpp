@@ -2,6 +2,8 @@
 /// @file
 /// The greedy (and ε-greedy) policy over the grid's afterstates.
 
+#include <bitset>
+
 #include "footfall/learning/scorer.hpp"
 #include "footfall/learning/step_model.hpp"
 #include "footfall/model/rng.hpp"
@@ -14,6 +16,8 @@ struct PolicyOptions {
   /// Under the `refine` COM rule: rank all actions with the cheap screening
   /// step (incentre target), then run the NLopt refinement on the best k only.
   int refine_top_k{4};
+  /// Actions to leave out (the planner's dead-end check); null: none.
+  const std::bitset<kMaxActions>* excluded{nullptr};
 };
 
 /// What the policy chose.

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <memory>
+#include <string_view>
 
 #include "footfall/learning/reward.hpp"
 #include "footfall/learning/state.hpp"
@@ -46,6 +47,10 @@ struct StepModelConfig {
   /// check; the footstep planner turns it on.
   bool keep_feet_on_their_side{false};
   double min_side_fraction{0.25};
+  /// start() without arguments faces the path's first segment turned by this
+  /// [rad]: navigation training starts some walks off the path's heading, so
+  /// the value sees the turns a planner asks for.
+  double start_yaw_offset_rad{0.0};
 };
 
 /// How one action ended.
@@ -55,11 +60,24 @@ enum class StepOutcome : std::uint8_t {
   kInfeasible,  ///< the target is out of reach (masked; no next state)
 };
 
+/// Why an action was masked (kInfeasible), for diagnostics.
+enum class MaskReason : std::uint8_t {
+  kNone,              ///< not masked
+  kNoFoothold,        ///< the target is off the map or on an invalid foothold
+  kStepTooHigh,       ///< |dz| above the robot's max_step_height_m
+  kSwingOutOfReach,   ///< the swing leg cannot reach the target from the body before the shift
+  kStanceOutOfReach,  ///< no COM position along the shift lets every leg reach its foot
+  kFeetCrossSides,    ///< a foot would cross to the other side of the body
+};
+inline constexpr int kMaskReasonCount = 6;
+std::string_view to_string(MaskReason reason);
+
 /// The result of one action.
 struct Transition {
   State next{};
   double reward{0.0};
   StepOutcome outcome{StepOutcome::kInfeasible};
+  MaskReason masked_by{MaskReason::kNone};  ///< why, when outcome is kInfeasible
   bool com_fell_back{false};     ///< the rule's target was out of reach; a nearer point was used
   bool refine_fell_back{false};  ///< `refine` kept a warm-start point, not the solver's
   int action{-1};
@@ -82,7 +100,8 @@ class StepModel {
   /// diagonal passes through it). @throws Error if the robot cannot stand
   /// there: a foot off the map or on an invalid foothold, or out of reach.
   Transition start(const Eigen::Vector2d& p_W_xy, double yaw_rad) const;
-  /// The start at the path's first point, facing along it.
+  /// The start at the path's first point, facing along it (turned by
+  /// start_yaw_offset_rad).
   Transition start() const;
 
   /// Takes action `a` from `s` and writes the result into `out` (no
