@@ -150,6 +150,7 @@ int compare_scorers(const CompareOptions& o, bool quiet, const std::string& json
         q.goal = c.pairs[pair].goal;
         q.scorer = scorers[s].second;
         q.max_steps = o.max_steps;
+        q.lookahead_steps = o.lookahead_steps;
         q.seed = o.seed + pair;
         const planners::PlanResult r = planners::FootstepPlanner().plan(q);
         runs[i] = {r.status, r.steps, r.timings.total_s};
@@ -162,8 +163,9 @@ int compare_scorers(const CompareOptions& o, bool quiet, const std::string& json
   std::printf(
       "Planning to a goal on generated terrain: success rate (median steps of the "
       "successes)\n%d start-goal pairs per terrain, small robot, incentre, nav144, "
-      "%d-step budget; learned = %s\n\n",
-      o.pairs, o.max_steps, std::filesystem::path(o.weights_path).filename().string().c_str());
+      "%d-step budget, lookahead %d; learned = %s\n\n",
+      o.pairs, o.max_steps, o.lookahead_steps,
+      std::filesystem::path(o.weights_path).filename().string().c_str());
   std::printf("| kind | difficulty |");
   for (const auto& s : scorers) std::printf(" %s |", s.first.c_str());
   std::printf("\n|---|---|");

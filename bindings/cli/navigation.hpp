@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "footfall/learning/weights_io.hpp"
+#include "footfall/planners/footstep_planner.hpp"
 
 namespace footfall::cli {
 
@@ -38,6 +39,7 @@ struct CompareOptions {
   std::vector<double> difficulties{0.3, 0.6, 1.0};
   int pairs{10};
   int max_steps{600};
+  int lookahead_steps{planners::kDefaultLookaheadSteps};
   std::uint64_t seed{1};
   int threads{2};
 };

@@ -42,6 +42,9 @@ Args plan_args() {
       {"grid", "NAME", "action grid: nav144 (turns), seed70 or seed70-zero", "nav144"},
       {"steps", "N", "step budget", "2000"},
       {"time", "S", "time budget [s]", "10"},
+      {"lookahead", "N",
+       "dead-end check: the chosen step must leave N more stable steps (0 = the scorer alone)",
+       "2"},
       {"seed", "S", "seed of the body path and tie-breaks", "1"},
       {"out", "FILE", "write the plan here (JSON)", ""},
       {"png", "FILE", "draw the plan over the terrain here (PNG)", ""},
@@ -74,6 +77,7 @@ int plan_command(std::span<char* const> argv) {
     c.threads = static_cast<int>(a.integer("threads", 1, 256));
     c.seed = a.seed("seed");
     if (a.given("steps")) c.max_steps = static_cast<int>(a.integer("steps", 1, 10'000'000));
+    c.lookahead_steps = static_cast<int>(a.integer("lookahead", 0, planners::kMaxLookaheadSteps));
     return compare_scorers(c, a.flag("quiet"), a.given("json") ? a.str("json") : "");
   }
   for (const char* o : {"terrain", "start", "goal"})
@@ -90,6 +94,7 @@ int plan_command(std::span<char* const> argv) {
   q.goal_tolerance_m = a.number("tolerance", 1e-3, 100.0);
   q.max_steps = static_cast<int>(a.integer("steps", 1, 10'000'000));
   q.max_time_s = a.number("time", 1e-3, 1e6);
+  q.lookahead_steps = static_cast<int>(a.integer("lookahead", 0, planners::kMaxLookaheadSteps));
   q.seed = a.seed("seed");
   const std::string scorer = a.str("scorer");
   std::shared_ptr<const WeightsFile> weights;

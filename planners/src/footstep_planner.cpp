@@ -1,6 +1,7 @@
 #include "footfall/planners/footstep_planner.hpp"
 
 #include <algorithm>
+#include <bitset>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -131,32 +132,41 @@ namespace {
 
 /// A turning arc from the start pose when the goal lies well off the start
 /// heading: a crawl cannot turn on the spot easily, so the reference path
-/// first curves (radius 2.5 body lengths) until it faces the goal. Empty
-/// when no turn is needed or the arc leaves traversable ground.
+/// first curves (radius 2.5 body lengths) until it faces the goal, toward
+/// the goal's side. A near goal inside that circle gets a tighter arc (half
+/// the radius). Not the other way round: a loop passes close to itself and
+/// the nearest point of the path jumps between its turns. Empty when no turn
+/// is needed, the goal is inside both circles, or the arc leaves
+/// traversable ground.
 std::vector<Eigen::Vector2d> turning_arc(const TraversabilityGrid& grid,
                                          const Eigen::Vector3d& start, const Eigen::Vector2d& goal,
                                          double radius) {
   const Eigen::Vector2d p0 = start.head<2>();
   const Eigen::Vector2d to_goal = goal - p0;
-  const double bearing = std::atan2(to_goal.y(), to_goal.x());
-  const double off = wrap_angle(bearing - start.z());
+  const double off = wrap_angle(std::atan2(to_goal.y(), to_goal.x()) - start.z());
   constexpr double kTurnAbove = 0.7;  // rad (40°): smaller offsets are left to the walk
-  if (std::abs(off) < kTurnAbove || to_goal.norm() < 2.0 * radius) return {};
+  if (std::abs(off) < kTurnAbove) return {};
+  const Eigen::Vector2d left(-std::sin(start.z()), std::cos(start.z()));
   const double side = off > 0.0 ? 1.0 : -1.0;  // left or right
-  const Eigen::Vector2d centre =
-      p0 + side * radius * Eigen::Vector2d(-std::sin(start.z()), std::cos(start.z()));
-  std::vector<Eigen::Vector2d> arc{p0};
-  constexpr double kStep = 0.15;  // rad between arc points
-  for (double turned = kStep; turned < 1.5 * std::acos(-1.0); turned += kStep) {
-    const double heading = start.z() + side * turned;
-    const Eigen::Vector2d p =
-        centre + side * radius * Eigen::Vector2d(std::sin(heading), -std::cos(heading));
-    if (!grid.traversable(p)) return {};
-    arc.push_back(p);
-    const Eigen::Vector2d rest = goal - p;
-    if (std::abs(wrap_angle(std::atan2(rest.y(), rest.x()) - heading)) < kStep) break;
-  }
-  return arc.size() > 1 ? arc : std::vector<Eigen::Vector2d>{};
+  const auto arc_of = [&](double r) -> std::vector<Eigen::Vector2d> {
+    const Eigen::Vector2d centre = p0 + side * r * left;
+    if ((goal - centre).norm() < 1.1 * r) return {};  // never faces it from this circle
+    std::vector<Eigen::Vector2d> arc{p0};
+    constexpr double kStep = 0.15;  // rad between arc points
+    for (double turned = kStep; turned < 2.0 * std::acos(-1.0); turned += kStep) {
+      const double heading = start.z() + side * turned;
+      const Eigen::Vector2d p =
+          centre + side * r * Eigen::Vector2d(std::sin(heading), -std::cos(heading));
+      if (!grid.traversable(p)) return {};
+      arc.push_back(p);
+      const Eigen::Vector2d rest = goal - p;
+      if (std::abs(wrap_angle(std::atan2(rest.y(), rest.x()) - heading)) < kStep) return arc;
+    }
+    return {};
+  };
+  std::vector<Eigen::Vector2d> arc = arc_of(radius);
+  if (arc.empty()) arc = arc_of(0.5 * radius);
+  return arc;
 }
 
 PlanResult invalid(std::string message) {
@@ -176,6 +186,9 @@ std::string check_request(const PlanRequest& q) {
   if (q.max_steps <= 0) return "the step budget must be positive";
   if (!(q.max_time_s > 0.0) || std::isnan(q.max_time_s)) return "the time budget must be positive";
   if (q.max_steps_without_progress < 0) return "max_steps_without_progress must be ≥ 0";
+  if (q.lookahead_steps < 0 || q.lookahead_steps > kMaxLookaheadSteps)
+    return "lookahead_steps must be in 0.." + std::to_string(kMaxLookaheadSteps) + ", got " +
+           std::to_string(q.lookahead_steps);
   const GridGeometry& g = q.map->geometry();
   const auto on_map = [&](double x, double y) {
     return x >= g.origin_W.x() && y >= g.origin_W.y() && x < g.max_W().x() && y < g.max_W().y();
@@ -193,6 +206,42 @@ std::string check_request(const PlanRequest& q) {
 Eigen::Vector3d normal_at(const FootholdMap& map, const Eigen::Vector3d& p) {
   const FootholdCell* c = map.at(p.x(), p.y());
   return c != nullptr ? c->normal() : Eigen::Vector3d::UnitZ();
+}
+
+/// Why every action from `s` is masked, most common first: "144 actions:
+/// 90 stance_out_of_reach, 54 feet_cross_sides".
+std::string mask_summary(const StepModel& model, const State& s, Transition& scratch) {
+  std::array<int, kMaskReasonCount> count{};
+  for (int a = 0; a < model.action_count(); ++a) {
+    model.step(s, a, scratch);
+    ++count[static_cast<std::size_t>(scratch.masked_by)];
+  }
+  std::array<int, kMaskReasonCount> order{};
+  for (int k = 0; k < kMaskReasonCount; ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return count[a] > count[b]; });
+  std::string out = std::to_string(model.action_count()) + " actions:";
+  bool first = true;
+  for (int k : order) {
+    if (count[k] == 0) continue;
+    out += (first ? " " : ", ") + std::to_string(count[k]) + " " +
+           std::string(to_string(static_cast<MaskReason>(k)));
+    first = false;
+  }
+  return out;
+}
+
+/// True when some action from `s` leads to a stable state from which the
+/// same holds `depth − 1` more times (depth-first, stops at the first way on).
+/// `work` holds one transition per level.
+bool leaves_a_way_on(const StepModel& model, const State& s, int depth,
+                     std::vector<Transition>& work) {
+  if (depth <= 0) return true;
+  Transition& t = work[static_cast<std::size_t>(depth - 1)];
+  for (int a = 0; a < model.action_count(); ++a) {
+    if (model.step(s, a, t, StepPass::kScreen) != StepOutcome::kStable) continue;
+    if (leaves_a_way_on(model, t.next, depth - 1, work)) return true;
+  }
+  return false;
 }
 
 void record_state(const State& s, PlanResult& r) {
@@ -276,6 +325,8 @@ PlanResult FootstepPlanner::plan(const PlanRequest& q) const {
     }
     Rng rng(q.seed);
     const PolicyOptions policy{};
+    std::bitset<kMaxActions> excluded;
+    std::vector<Transition> work(static_cast<std::size_t>(q.lookahead_steps));
     r.status = PlanStatus::kBudgetExhausted;
     r.cause = FailureCause::kStepBudget;
     r.message = "the step budget ran out";
@@ -305,12 +356,36 @@ PlanResult FootstepPlanner::plan(const PlanRequest& q) const {
         break;
       }
       const Leg leg = s.stance.next_leg;
-      const Choice c = choose_action(model, s, scorer, policy, rng, chosen, scratch);
+      Choice c = choose_action(model, s, scorer, policy, rng, chosen, scratch);
+      const auto safe = [&](const Transition& t) {
+        return t.outcome == StepOutcome::kStable &&
+               leaves_a_way_on(model, t.next, q.lookahead_steps, work);
+      };
+      if (q.lookahead_steps > 0 && c.action >= 0 && !safe(chosen)) {
+        // A fall or a dead end: take the scorer's best among the rest that is
+        // neither. If every action is one, keep the first choice (its
+        // failure is what gets reported).
+        const Choice first = c;
+        const Transition first_chosen = chosen;
+        excluded.reset();
+        PolicyOptions others = policy;
+        others.excluded = &excluded;
+        do {
+          excluded.set(static_cast<std::size_t>(c.action));
+          c = choose_action(model, s, scorer, others, rng, chosen, scratch);
+        } while (c.action >= 0 && !safe(chosen));
+        if (c.action < 0) {
+          c = first;
+          chosen = first_chosen;
+        } else {
+          ++r.dead_ends_avoided;
+        }
+      }
       if (c.action < 0) {
         r.status = PlanStatus::kStuck;
         r.cause = FailureCause::kNoReachableFoothold;
         r.message = "no reachable foothold for " + std::string(to_string(leg)) + " at step " +
-                    std::to_string(r.steps + 1);
+                    std::to_string(r.steps + 1) + " (" + mask_summary(model, s, scratch) + ")";
         break;
       }
       if (chosen.outcome == StepOutcome::kFall) {
@@ -366,8 +441,10 @@ std::string plan_to_json(const PlanResult& p, const PlanRequest& q) {
                     {"com_rule", std::string(to_string(q.com_rule))},
                     {"scorer", q.scorer ? std::string(q.scorer->name()) : std::string("hand")},
                     {"seed", q.seed},
+                    {"lookahead_steps", q.lookahead_steps},
                     {"max_steps", q.max_steps}}},
                   {"steps", p.steps},
+                  {"dead_ends_avoided", p.dead_ends_avoided},
                   {"distance_to_goal", p.distance_to_goal_m},
                   {"path_length", p.path_length_m},
                   {"footsteps", steps},

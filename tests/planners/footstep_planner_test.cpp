@@ -5,9 +5,11 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <sstream>
 #include <thread>
 
 #include "footfall/learning/state.hpp"
+#include "footfall/learning/weights_io.hpp"
 #include "footfall/stability/support_polygon.hpp"
 
 namespace footfall::planners {
@@ -143,6 +145,87 @@ TEST(FootstepPlanner, AUTurnToAGoalBehindSucceeds) {
   front = 0.5 * (last[index(Leg::kLF)] + last[index(Leg::kRF)]).head<2>();
   hind = 0.5 * (last[index(Leg::kLH)] + last[index(Leg::kRH)]).head<2>();
   EXPECT_LT((front - hind).x(), 0.0);
+}
+
+// Goals all around a start facing +x, near and far, ahead, aside and
+// behind: the planner turns (an arc toward the goal's side, a tighter one for
+// a near goal behind) and the dead-end check keeps the greedy scorer out of
+// stances it cannot leave at the end of a turn.
+const std::vector<Eigen::Vector2d> kGoalsAllAround{
+    {1.5, 0.0}, {1.0, 0.5},  {4.0, -2.5}, {4.0, 2.5}, {6.5, -1.0}, {7.0, 0.0}, {5.0, 1.0},
+    {7.0, 2.5}, {4.0, -1.5}, {2.0, -2.0}, {2.0, 2.0}, {1.0, -2.0}, {3.0, 0.3}, {3.5, -0.8}};
+
+TEST(FootstepPlanner, TurnsToGoalsAllAroundTheStart) {
+  const auto m = map();
+  const FootstepPlanner planner;
+  int avoided = 0;
+  for (const Eigen::Vector2d& goal : kGoalsAllAround) {
+    PlanRequest q = request(m, {4.0, 0.0, 0.0}, goal);
+    const PlanResult r = planner.plan(q);
+    ASSERT_EQ(r.status, PlanStatus::kSuccess) << goal.transpose() << ": " << r.message;
+    EXPECT_LE(r.distance_to_goal_m, q.goal_tolerance_m);
+    expect_stable_everywhere(r);
+    // Well off the start heading (> 45°), the body path leaves along it: the
+    // robot is not asked to turn on the spot.
+    const Eigen::Vector2d first = r.body_path[1] - r.body_path[0];
+    const Eigen::Vector2d bearing = goal - Eigen::Vector2d(4.0, 0.0);
+    if (std::abs(std::atan2(bearing.y(), bearing.x())) > 0.8) {
+      EXPECT_LT(std::abs(std::atan2(first.y(), first.x())), 0.2) << goal.transpose();
+    }
+    avoided += r.dead_ends_avoided;
+  }
+  EXPECT_GT(avoided, 0);  // the check did something on these turns
+}
+
+TEST(FootstepPlanner, LookaheadZeroLeavesTheScorerAloneAndIsChecked) {
+  const auto m = map();
+  const FootstepPlanner planner;
+  int greedy_successes = 0;
+  for (const Eigen::Vector2d& goal : kGoalsAllAround) {
+    PlanRequest q = request(m, {4.0, 0.0, 0.0}, goal);
+    q.lookahead_steps = 0;
+    const PlanResult r = planner.plan(q);
+    EXPECT_EQ(r.dead_ends_avoided, 0);
+    greedy_successes += r.status == PlanStatus::kSuccess;
+  }
+  // The greedy scorer alone does not turn to every goal (measured: 11 of 14).
+  EXPECT_LT(greedy_successes, static_cast<int>(kGoalsAllAround.size()));
+  PlanRequest q = request(m, {1.0, 0.0, 0.0}, {6.0, 0.0});
+  for (int bad : {-1, kMaxLookaheadSteps + 1}) {
+    q.lookahead_steps = bad;
+    const PlanResult r = planner.plan(q);
+    EXPECT_EQ(r.status, PlanStatus::kInvalidRequest);
+    EXPECT_NE(r.message.find("lookahead_steps"), std::string::npos) << r.message;
+  }
+}
+
+TEST(FootstepPlanner, ANoReachableFootholdMessageCountsWhyEachActionIsMasked) {
+  // The random scorer without the dead-end check walks into such a stance;
+  // find one among a few seeds (deterministic: the same seed, the same plan).
+  const auto m = map();
+  const auto random = make_scorer("random", nullptr, RobotModel{});
+  std::string message;
+  for (std::uint64_t seed = 1; seed <= 40 && message.empty(); ++seed) {
+    PlanRequest q = request(m, {1.0, 0.0, 0.0}, {6.0, 1.0});
+    q.scorer = random;
+    q.lookahead_steps = 0;
+    q.seed = seed;
+    const PlanResult r = FootstepPlanner().plan(q);
+    if (r.cause == FailureCause::kNoReachableFoothold) message = r.message;
+  }
+  ASSERT_FALSE(message.empty()) << "no seed got stuck with every action masked";
+  // "... (144 actions: 66 swing_out_of_reach, 61 feet_cross_sides, ...)": the counts add up.
+  const std::size_t at = message.find("(144 actions:");
+  ASSERT_NE(at, std::string::npos) << message;
+  std::istringstream in(message.substr(at + 13));
+  int total = 0, count = 0;
+  std::string reason;
+  while (in >> count >> reason) {
+    total += count;
+    if (!reason.empty() && (reason.back() == ',' || reason.back() == ')')) reason.pop_back();
+    EXPECT_NE(reason, "none") << message;
+  }
+  EXPECT_EQ(total, 144) << message;
 }
 
 TEST(FootstepPlanner, InvalidRequestsReturnAStatusAndAMessageNeverAThrow) {

@@ -101,8 +101,14 @@ def test_plan_result_arrays_and_statuses(flat):
     assert set(r.legs.tolist()) == {0, 1, 2, 3}
     assert min(r.margins) >= 0.0
     assert "success" in repr(r)
+    assert r.dead_ends_avoided >= 0
     off = footfall.FootstepPlanner().plan(request(fmap, (-5.0, 0.0, 0.0), (4.0, 1.0)))
     assert off.status == footfall.PlanStatus.invalid_request
+    q = request(fmap, (1.0, 0.0, 0.0), (4.0, 1.0))
+    assert q.lookahead_steps == 2
+    q.lookahead_steps = 7
+    bad = footfall.FootstepPlanner().plan(q)
+    assert bad.status == footfall.PlanStatus.invalid_request and "lookahead" in bad.message
     assert off.cause == footfall.FailureCause.invalid_request
     assert r.cause == footfall.FailureCause.none
     assert "off the map" in off.message

@@ -24,6 +24,7 @@ struct PyPlanRequest {
   std::string com{"incentre"};
   int max_steps{2000};
   double max_time{10.0};
+  int lookahead_steps{planners::kDefaultLookaheadSteps};
   std::uint64_t seed{1};
 
   planners::PlanRequest to_cpp() const {
@@ -37,6 +38,7 @@ struct PyPlanRequest {
     q.scorer = make_scorer(scorer, weights, robot);
     q.max_steps = max_steps;
     q.max_time_s = max_time;
+    q.lookahead_steps = lookahead_steps;
     q.seed = seed;
     return q;
   }
@@ -76,6 +78,8 @@ void define_planning(py::module_& m) {
       .def_readwrite("com", &PyPlanRequest::com)
       .def_readwrite("max_steps", &PyPlanRequest::max_steps)
       .def_readwrite("max_time", &PyPlanRequest::max_time)
+      .def_readwrite("lookahead_steps", &PyPlanRequest::lookahead_steps,
+                     "Dead-end check depth (0 = the scorer alone decides)")
       .def_readwrite("seed", &PyPlanRequest::seed)
       .def("__repr__", [](const PyPlanRequest& q) {
         return "PlanRequest(start=(" + std::to_string(q.start.x()) + ", " +
@@ -88,6 +92,7 @@ void define_planning(py::module_& m) {
       .def_readonly("cause", &PlanResult::cause)
       .def_readonly("message", &PlanResult::message)
       .def_readonly("steps", &PlanResult::steps)
+      .def_readonly("dead_ends_avoided", &PlanResult::dead_ends_avoided)
       .def_readonly("distance_to_goal", &PlanResult::distance_to_goal_m)
       .def_readonly("path_length", &PlanResult::path_length_m)
       .def_property_readonly(

@@ -120,6 +120,11 @@ struct Footstep {
   int step_index{0};
 };
 
+/// PlanRequest::lookahead_steps by default, and its largest value (each level
+/// may try every action).
+inline constexpr int kDefaultLookaheadSteps = 2;
+inline constexpr int kMaxLookaheadSteps = 4;
+
 struct PlanRequest {
   std::shared_ptr<const FootholdMap> map{};
   Eigen::Vector3d start{Eigen::Vector3d::Zero()};  ///< x, y [m], yaw [rad]
@@ -136,6 +141,13 @@ struct PlanRequest {
   /// Stop as kStuck (kNoProgress) when the body has not moved 1 cm further
   /// along the body path in this many steps; 0 = never.
   int max_steps_without_progress{300};
+  /// Dead-end check: the chosen step must be stable and leave a chain of
+  /// `lookahead_steps` more stable steps (tried with the cheap screening
+  /// pass); otherwise the scorer's next best is taken. A greedy scorer looks
+  /// one step ahead and walks into stances it cannot leave, most often at the
+  /// end of a turn. 0 = off: the scorer alone decides (a fall it picks ends
+  /// the plan). At most kMaxLookaheadSteps.
+  int lookahead_steps{kDefaultLookaheadSteps};
   std::uint64_t seed{1};
   BodyPathOptions body_path{};
 };
@@ -158,6 +170,9 @@ struct PlanResult {
   std::vector<Eigen::Vector2d> body_path;  ///< the reference path followed
   std::vector<std::array<Eigen::Vector2d, 3>> support_triangles;  ///< per COM position
   int steps{0};
+  /// Steps where the scorer's choice fell or led into a dead end and the
+  /// lookahead took another (see PlanRequest::lookahead_steps).
+  int dead_ends_avoided{0};
   double distance_to_goal_m{0.0};
   double path_length_m{0.0};
   PlanTimings timings{};
