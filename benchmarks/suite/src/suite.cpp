@@ -248,6 +248,9 @@ Suite parse_suite(const std::string& text, const std::string& base_dir, const st
   }
   if (j.contains("goal_tolerance"))
     s.goal_tolerance_m = number(w, j.at("goal_tolerance"), "goal_tolerance", 1e-3, 100.0);
+  if (j.contains("lookahead_steps"))
+    s.lookahead_steps = static_cast<int>(
+        integer(w, j.at("lookahead_steps"), "lookahead_steps", 0, planners::kMaxLookaheadSteps));
   if (j.contains("budget")) {
     const json& b = j.at("budget");
     if (!b.is_object()) w.fail("budget", "must be an object");
@@ -370,6 +373,10 @@ Suite parse_suite(const std::string& text, const std::string& base_dir, const st
           w.fail(field + ".generate", err.what());
         }
         o.seed = gseed;
+        if (g.contains("length"))
+          o.length_m = number(w, g.at("length"), field + ".generate.length", 0.5, 200.0);
+        if (g.contains("width"))
+          o.width_m = number(w, g.at("width"), field + ".generate.width", 0.5, 200.0);
         for (double d : difficulties) {
           o.difficulty = d;
           char name[64];
@@ -611,6 +618,7 @@ BenchResult run_suite(const Suite& s, const BenchOptions& o) {
         q.max_steps = s.max_steps;
         q.max_time_s = s.max_time_s;
         q.max_steps_without_progress = s.max_steps_without_progress;
+        q.lookahead_steps = s.lookahead_steps;
         q.seed = s.seeds[r.seed];
         const planners::PlanResult p = planner.plan(q);
         result.rows[i] = row_of(s, r, p);

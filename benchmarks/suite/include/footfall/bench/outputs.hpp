@@ -31,6 +31,7 @@ struct SuiteInfo {
   std::vector<std::uint64_t> seeds;
   int max_steps{0};
   double max_time_s{0.0};
+  int lookahead_steps{0};
   std::size_t total_runs{0};
   static SuiteInfo of(const Suite& suite);
 };

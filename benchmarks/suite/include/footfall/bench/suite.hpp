@@ -60,6 +60,9 @@ struct Suite {
   int max_steps{600};
   double max_time_s{30.0};
   int max_steps_without_progress{300};
+  /// The planner's dead-end check (PlanRequest::lookahead_steps); 0 compares
+  /// the scorers alone.
+  int lookahead_steps{planners::kDefaultLookaheadSteps};
   /// The paired comparison in the summary: labels of two scorers, or empty.
   std::optional<std::pair<std::string, std::string>> compare;
 
