@@ -128,18 +128,6 @@ TEST(StepModel, AFootCrossingToTheOtherSideIsMaskedOnlyWhenAskedTo) {
   EXPECT_GT(kept, 0);
 }
 
-TEST(StepModel, AStartYawOffsetTurnsTheStartAndNothingElse) {
-  StepModelConfig c;
-  c.start_yaw_offset_rad = 0.5;
-  const StepModel turned = flat_model(ComRule::kIncentre, c);
-  const StepModel straight = flat_model(ComRule::kIncentre);
-  const State a = turned.start().next, b = straight.start().next;
-  EXPECT_NEAR(a.stance.body.yaw_rad - b.stance.body.yaw_rad, 0.5, 1e-12);
-  EXPECT_NEAR(a.e2_rad, 0.5, 1e-9);
-  c.start_yaw_offset_rad = std::nan("");
-  EXPECT_THROW(flat_model(ComRule::kIncentre, c), Error);
-}
-
 TEST(StepModel, AFallIsTerminalWithTheFallReward) {
   const StepModel model = flat_model(ComRule::kFixed);
   const State s = model.start().next;

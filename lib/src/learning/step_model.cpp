@@ -48,7 +48,6 @@ StepModel::StepModel(StepModelConfig config, ReferencePath path)
                  config_.goal_tolerance_m);
   FOOTFALL_CHECK(config_.min_side_fraction >= 0.0 && config_.min_side_fraction < 1.0,
                  config_.min_side_fraction);
-  FOOTFALL_CHECK(std::isfinite(config_.start_yaw_offset_rad), config_.start_yaw_offset_rad);
 }
 
 bool StepModel::legs_reach(const Stance& stance, const Eigen::Matrix3d& R_WB) const {
@@ -162,7 +161,7 @@ Transition StepModel::start(const Eigen::Vector2d& p_W_xy, double yaw_rad) const
 Transition StepModel::start() const {
   const auto& pts = path_.points();
   const Eigen::Vector2d d = pts[1] - pts[0];
-  return start(pts[0], std::atan2(d.y(), d.x()) + config_.start_yaw_offset_rad);
+  return start(pts[0], std::atan2(d.y(), d.x()));
 }
 
 StepOutcome StepModel::step(const State& s, int a, Transition& out, StepPass pass) const {

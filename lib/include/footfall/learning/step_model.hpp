@@ -47,10 +47,6 @@ struct StepModelConfig {
   /// check; the footstep planner turns it on.
   bool keep_feet_on_their_side{false};
   double min_side_fraction{0.25};
-  /// start() without arguments faces the path's first segment turned by this
-  /// [rad]: navigation training starts some walks off the path's heading, so
-  /// the value sees the turns a planner asks for.
-  double start_yaw_offset_rad{0.0};
 };
 
 /// How one action ended.
@@ -100,8 +96,7 @@ class StepModel {
   /// diagonal passes through it). @throws Error if the robot cannot stand
   /// there: a foot off the map or on an invalid foothold, or out of reach.
   Transition start(const Eigen::Vector2d& p_W_xy, double yaw_rad) const;
-  /// The start at the path's first point, facing along it (turned by
-  /// start_yaw_offset_rad).
+  /// The start at the path's first point, facing along it.
   Transition start() const;
 
   /// Takes action `a` from `s` and writes the result into `out` (no
