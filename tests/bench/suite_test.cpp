@@ -201,6 +201,16 @@ TEST(Suite, LookaheadAndMapSizeAreRead) {
   const Suite turning = load_suite(kSuites + "/turning.json");
   EXPECT_EQ(turning.terrains.size(), 4U);
   EXPECT_GT(turning.run_count(), 200U);
+  // The scorers suite is the default suite's generated part with the check off.
+  const Suite scorers = load_suite(kSuites + "/scorers.json");
+  const Suite d = load_suite(kSuites + "/default.json");
+  EXPECT_EQ(scorers.lookahead_steps, 0);
+  ASSERT_LT(scorers.terrains.size(), d.terrains.size());
+  for (std::size_t k = 0; k < scorers.terrains.size(); ++k) {
+    EXPECT_EQ(scorers.terrains[k].name, d.terrains[k].name);
+    ASSERT_EQ(scorers.terrains[k].pairs.size(), d.terrains[k].pairs.size());
+    EXPECT_EQ(scorers.terrains[k].pairs[0].start, d.terrains[k].pairs[0].start);
+  }
 }
 
 TEST(Suite, ShardsParseAndPartitionTheRuns) {
