@@ -4,6 +4,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include "footfall/planners/footstep_planner.hpp"
@@ -46,26 +48,61 @@ void BM_Plan10mRough(benchmark::State& state) {
 }
 BENCHMARK(BM_Plan10mRough)->Unit(benchmark::kMillisecond);
 
-/// The body path alone around a wall (RRT-Connect, not the straight-line shortcut).
-void BM_BodyPathAroundAWall(benchmark::State& state) {
-  HeightGrid g;
-  g.geometry.origin_W = {0.0, -3.0};
-  g.geometry.cell_m = 0.02;
-  g.geometry.nx = 500;
-  g.geometry.ny = 300;
-  g.height_m.assign(g.geometry.cell_count(), 0.0F);
-  for (int j = 0; j < g.geometry.ny; ++j)
-    for (int i = 0; i < g.geometry.nx; ++i) {
-      const Eigen::Vector2d p = g.geometry.centre_W(i, j);
-      if (std::abs(p.x() - 5.0) < 0.2 && p.y() < 1.5) g.at(i, j) = 1.0F;
-    }
-  const FootholdMap map = FootholdMap::from_heights(g);
-  const planners::TraversabilityGrid grid =
-      planners::TraversabilityGrid::from_footholds(map, RobotModel{});
-  const planners::BodyPathPrior prior;
-  for (auto _ : state) benchmark::DoNotOptimize(prior.plan(grid, {1.0, -1.0}, {9.0, -1.0}, 1));
+/// A flat 10 m × 6 m map with walls across x: one (a wall from y = −3 to
+/// 1.5 at x = 5), or a slalom of three alternating from either side.
+const planners::TraversabilityGrid& walls_grid(int slalom) {
+  static const auto make = [](bool three) {
+    HeightGrid g;
+    g.geometry.origin_W = {0.0, -3.0};
+    g.geometry.cell_m = 0.02;
+    g.geometry.nx = 500;
+    g.geometry.ny = 300;
+    g.height_m.assign(g.geometry.cell_count(), 0.0F);
+    for (int j = 0; j < g.geometry.ny; ++j)
+      for (int i = 0; i < g.geometry.nx; ++i) {
+        const Eigen::Vector2d p = g.geometry.centre_W(i, j);
+        const bool one = std::abs(p.x() - 5.0) < 0.2 && p.y() < 1.5;
+        const bool left = std::abs(p.x() - 3.0) < 0.2 && p.y() < 1.5;
+        const bool mid = std::abs(p.x() - 5.0) < 0.2 && p.y() > -1.5;
+        const bool right = std::abs(p.x() - 7.0) < 0.2 && p.y() < 1.5;
+        if (three ? (left || mid || right) : one) g.at(i, j) = 1.0F;
+      }
+    return planners::TraversabilityGrid::from_footholds(FootholdMap::from_heights(g), RobotModel{});
+  };
+  static const planners::TraversabilityGrid one = make(false), three = make(true);
+  return slalom != 0 ? three : one;
 }
-BENCHMARK(BM_BodyPathAroundAWall)->Unit(benchmark::kMillisecond);
+
+/// The body path alone (not the straight-line shortcut) with each OMPL
+/// planner and optimizing budget: time, how often a path was found, and the length of the path
+/// after footfall's shortcut pass, averaged over seeds 1, 2, … (one per iteration).
+void BM_BodyPath(benchmark::State& state) {
+  const auto planner = static_cast<planners::BodyPathPlanner>(state.range(0));
+  const planners::TraversabilityGrid& grid = walls_grid(static_cast<int>(state.range(1)));
+  planners::BodyPathOptions o;
+  o.planner = planner;
+  o.optimize_time_s = 1e-3 * static_cast<double>(state.range(2));
+  const planners::BodyPathPrior prior(o);
+  double length = 0.0;
+  int found = 0;
+  std::uint64_t seed = 0;
+  for (auto _ : state) {
+    const planners::BodyPath p = prior.plan(grid, {1.0, -1.0}, {9.0, -1.0}, ++seed);
+    found += p.found;
+    for (std::size_t k = 1; k < p.points.size(); ++k)
+      length += (p.points[k] - p.points[k - 1]).norm();
+  }
+  state.counters["found"] = static_cast<double>(found) / static_cast<double>(state.iterations());
+  state.counters["length_m"] = length / std::max(1, found);
+  state.SetLabel(std::string(planners::to_string(planner)) +
+                 (state.range(1) != 0 ? " slalom" : " wall"));
+}
+// Arguments: planner (rrt_connect, rrt_star, bit_star, prm_star), map (wall,
+// slalom), optimize_time_s [ms] (RRT-Connect ignores it).
+BENCHMARK(BM_BodyPath)
+    ->ArgsProduct({{0, 1, 2, 3}, {0, 1}, {50, 250}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(20);
 
 }  // namespace
 }  // namespace footfall

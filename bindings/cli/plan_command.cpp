@@ -42,6 +42,8 @@ Args plan_args() {
       {"grid", "NAME", "action grid: nav144 (turns), seed70 or seed70-zero", "nav144"},
       {"steps", "N", "step budget", "2000"},
       {"time", "S", "time budget [s]", "10"},
+      {"body-planner", "NAME",
+       "OMPL planner of the body path: rrt_connect, rrt_star, bit_star or prm_star", "rrt_connect"},
       {"lookahead", "N",
        "dead-end check: the chosen step must leave N more stable steps (0 = the scorer alone)",
        "2"},
@@ -95,6 +97,7 @@ int plan_command(std::span<char* const> argv) {
   q.max_steps = static_cast<int>(a.integer("steps", 1, 10'000'000));
   q.max_time_s = a.number("time", 1e-3, 1e6);
   q.lookahead_steps = static_cast<int>(a.integer("lookahead", 0, planners::kMaxLookaheadSteps));
+  q.body_path.planner = planners::body_path_planner_from_string(a.str("body-planner"));
   q.seed = a.seed("seed");
   const std::string scorer = a.str("scorer");
   std::shared_ptr<const WeightsFile> weights;

@@ -3,13 +3,18 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateSampler.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/config.h>
 #include <ompl/datastructures/NearestNeighborsLinear.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
 
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -18,6 +23,7 @@
 
 #include "footfall/error.hpp"
 #include "footfall/model/rng.hpp"
+#include "footfall/name_table.hpp"
 #include "footfall/planners/footstep_planner.hpp"
 #include "footfall/planners/ompl_info.hpp"
 
@@ -27,6 +33,37 @@ namespace {
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
+
+constexpr NameTable<BodyPathPlanner, 4> kPlanners{
+    "body path planner", {"rrt_connect", "rrt_star", "bit_star", "prm_star"}};
+constexpr std::array<std::string_view, 4> kPlannerLabels{"RRT-Connect", "RRT*", "BIT*", "PRM*"};
+
+/// The planner, set up on `si` with footfall's choices: linear nearest
+/// neighbours (no randomised structure) and, for RRT*, no goal bias (its
+/// draw comes from OMPL's own RNG, not the seeded sampler).
+ob::PlannerPtr make_planner(BodyPathPlanner which, const ob::SpaceInformationPtr& si,
+                            double range) {
+  switch (which) {
+    case BodyPathPlanner::kRrtConnect: {
+      auto p = std::make_shared<og::RRTConnect>(si);
+      p->setNearestNeighbors<ompl::NearestNeighborsLinear>();
+      p->setRange(range);
+      return p;
+    }
+    case BodyPathPlanner::kRrtStar: {
+      auto p = std::make_shared<og::RRTstar>(si);
+      p->setNearestNeighbors<ompl::NearestNeighborsLinear>();
+      p->setRange(range);
+      p->setGoalBias(0.0);
+      return p;
+    }
+    case BodyPathPlanner::kBitStar:
+      return std::make_shared<og::BITstar>(si);
+    case BodyPathPlanner::kPrmStar:
+      return std::make_shared<og::PRMstar>(si);
+  }
+  throw Error("unknown body path planner");
+}
 
 /// Uniform sampling from footfall's own seeded generator: OMPL's RNGs draw
 /// their seeds from one process-wide sequence, so a plan would depend on how
@@ -94,8 +131,10 @@ std::vector<Eigen::Vector2d> shortcut(const TraversabilityGrid& grid,
 }  // namespace
 
 BodyPathPrior::BodyPathPrior(BodyPathOptions options) : options_(options) {
-  FOOTFALL_CHECK(options_.max_iterations > 0 && options_.max_time_s > 0.0, options_.max_iterations,
-                 options_.max_time_s);
+  FOOTFALL_CHECK(options_.max_iterations > 0 && options_.max_time_s > 0.0 &&
+                     options_.optimize_time_s >= 0.0 &&
+                     static_cast<std::size_t>(options_.planner) < kPlanners.names.size(),
+                 options_.max_iterations, options_.max_time_s, options_.optimize_time_s);
 }
 
 BodyPath BodyPathPrior::plan(const TraversabilityGrid& grid, const Eigen::Vector2d& start,
@@ -139,26 +178,38 @@ BodyPath BodyPathPrior::plan(const TraversabilityGrid& grid, const Eigen::Vector
   s[1] = start.y();
   e[0] = goal.x();
   e[1] = goal.y();
-  pdef->setStartAndGoalStates(s, e);
-  auto planner = std::make_shared<og::RRTConnect>(si);
-  planner->setNearestNeighbors<ompl::NearestNeighborsLinear>();
-  planner->setRange(std::max(4.0 * g.cell_m, 0.05 * extent));
+  const bool optimizing = options_.planner != BodyPathPlanner::kRrtConnect;
+  // A tree grown toward samples alone (RRT* without goal bias, whose draw
+  // would come from OMPL's RNG) reaches a goal region, not a point: one
+  // traversability cell; the goal itself is appended below.
+  if (optimizing)
+    pdef->setStartAndGoalStates(s, e, g.cell_m);
+  else
+    pdef->setStartAndGoalStates(s, e);
+  if (optimizing)
+    pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+  const ob::PlannerPtr planner =
+      make_planner(options_.planner, si, std::max(4.0 * g.cell_m, 0.05 * extent));
   planner->setProblemDefinition(pdef);
   planner->setup();
-  int iterations = 0;
-  bool timed_out = false;
+  // PRM* checks the condition from its roadmap thread too: atomics.
+  std::atomic<int> iterations{0};
+  std::atomic<bool> timed_out{false};
+  const double budget_s =
+      optimizing ? std::min(options_.optimize_time_s, options_.max_time_s) : options_.max_time_s;
   const ob::PlannerTerminationCondition ptc([&] {
-    if (++iterations > options_.max_iterations) return true;
-    if ((iterations & 63) == 0 &&
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >
-            options_.max_time_s) {
+    const int n = ++iterations;
+    if (n > options_.max_iterations) return true;
+    // RRT-Connect's checks are cheap and many: the clock is read every 64th.
+    if (!optimizing && (n & 63) != 0) return false;
+    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > budget_s) {
       timed_out = true;
       return true;
     }
     return false;
   });
   const ob::PlannerStatus status = planner->solve(ptc);
-  out.iterations = iterations;
+  out.iterations = iterations.load();
   if (status != ob::PlannerStatus::EXACT_SOLUTION)
     return done(false, timed_out ? "OMPL found no body path within the time budget"
                                  : "OMPL found no body path within " +
@@ -169,8 +220,15 @@ BodyPath BodyPathPrior::plan(const TraversabilityGrid& grid, const Eigen::Vector
     const auto* v = st->as<ob::RealVectorStateSpace::StateType>()->values;
     pts.emplace_back(v[0], v[1]);
   }
+  if (pts.back() != goal) pts.push_back(goal);
   out.points = shortcut(grid, pts);
-  return done(true, "RRT-Connect, " + std::to_string(iterations) + " iterations");
+  return done(true, std::string(kPlannerLabels[static_cast<std::size_t>(options_.planner)]) + ", " +
+                        std::to_string(out.iterations) + " iterations");
+}
+
+std::string_view to_string(BodyPathPlanner planner) { return kPlanners.name(planner); }
+BodyPathPlanner body_path_planner_from_string(std::string_view name) {
+  return kPlanners.parse(name);
 }
 
 std::string ompl_version() {

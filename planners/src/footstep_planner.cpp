@@ -442,6 +442,7 @@ std::string plan_to_json(const PlanResult& p, const PlanRequest& q) {
                     {"scorer", q.scorer ? std::string(q.scorer->name()) : std::string("hand")},
                     {"seed", q.seed},
                     {"lookahead_steps", q.lookahead_steps},
+                    {"body_path_planner", std::string(to_string(q.body_path.planner))},
                     {"max_steps", q.max_steps}}},
                   {"steps", p.steps},
                   {"dead_ends_avoided", p.dead_ends_avoided},

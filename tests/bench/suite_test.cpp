@@ -179,6 +179,13 @@ TEST(Suite, BadManifestsNameTheFieldAndTheProblem) {
                     "s");
       },
       {"lookahead_steps"});
+  expect_error(
+      [&] {
+        parse_suite(
+            head + R"("scorers": ["hand"], "body_path_planner": "astar", )" + terrains + "}", "",
+            "s");
+      },
+      {"body_path_planner", "astar"});
   const std::string small_map =
       R"("terrains": [{"generate": {"kind": "flat", "difficulty": 0.3, "length": 0.1}, "pairs": [{"start": [0.5, 0, 0], "goal": [3, 0]}]}])";
   expect_error([&] { parse_suite(head + R"("scorers": ["hand"], )" + small_map + "}", "", "s"); },
@@ -188,11 +195,13 @@ TEST(Suite, BadManifestsNameTheFieldAndTheProblem) {
 TEST(Suite, LookaheadAndMapSizeAreRead) {
   const Suite s = parse_suite(
       R"({"format": "footfall.suite", "version": 1, "name": "t", "lookahead_steps": 0,
+          "body_path_planner": "bit_star",
           "scorers": ["hand"],
           "terrains": [{"generate": {"kind": "flat", "difficulty": 0.3, "length": 8, "width": 6},
                         "pairs": [{"start": [4, 0, 0], "goal": [4, 2.5]}]}]})",
       "", "t");
   EXPECT_EQ(s.lookahead_steps, 0);
+  EXPECT_EQ(s.body_path_planner, planners::BodyPathPlanner::kBitStar);
   ASSERT_TRUE(s.terrains[0].generator.has_value());
   EXPECT_DOUBLE_EQ(s.terrains[0].generator->length_m, 8.0);
   EXPECT_DOUBLE_EQ(s.terrains[0].generator->width_m, 6.0);
@@ -285,7 +294,8 @@ TEST(Bench, SameRowsForAnyThreadCountAndShardSplit) {
   merge_outputs({b, a}, m);
   EXPECT_EQ(without_timings(read_text(m + "/runs.csv")), one);
   // The planner settings come through bench.json into the merged summary.
-  EXPECT_NE(read_text(m + "/summary.md").find("lookahead 2;"), std::string::npos);
+  EXPECT_NE(read_text(m + "/summary.md").find("lookahead 2; body paths rrt_connect;"),
+            std::string::npos);
   for (const char* f : {"summary.md", "ompl.log", "success.png", "margin.png",
                         "plan_stairs_up_hand.png", "bench.json"})
     EXPECT_TRUE(std::filesystem::exists(m + "/" + f)) << f;

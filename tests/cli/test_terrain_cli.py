@@ -220,6 +220,7 @@ def test_plan_writes_json_and_picture(tmp_path):
     assert min(plan["margins"]) >= 0.0
     assert plan["body_path"][0] == [1.0, 0.0] and plan["body_path"][-1] == [4.0, 1.0]
     assert plan["request"]["lookahead_steps"] == 2 and plan["dead_ends_avoided"] >= 0
+    assert plan["request"]["body_path_planner"] == "rrt_connect"
     png_size(png)
     # The same request twice: the same plan, timings aside.
     again = tmp_path / "again.json"
@@ -246,6 +247,8 @@ def test_plan_failures_are_statuses_and_bad_input_exits_2(tmp_path):
                          "--grid", "hex"), "unknown action grid")
     expect_bad_input(run("plan", "--terrain", t, "--start", "1,0,0", "--goal", "4,0",
                          "--lookahead", "9"), "lookahead")
+    expect_bad_input(run("plan", "--terrain", t, "--start", "1,0,0", "--goal", "4,0",
+                         "--body-planner", "astar"), "body path planner")
     expect_bad_input(run("plan", "--preset", "everything"), "unknown preset")
 
 

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <thread>
 
+#include "footfall/error.hpp"
 #include "footfall/learning/state.hpp"
 #include "footfall/learning/weights_io.hpp"
 #include "footfall/stability/support_polygon.hpp"
@@ -79,6 +80,42 @@ TEST(BodyPathPrior, GoesAroundAWallAndAGapTheSameWayForTheSameSeed) {
     const BodyPath none = prior.plan(grid, {2.0, -1.0}, {4.0, -1.0}, 7);
     EXPECT_FALSE(none.found);
   }
+}
+
+TEST(BodyPathPrior, TheOptimizingPlannersGoAroundTheWallToo) {
+  const auto m = map('w');
+  const TraversabilityGrid grid = TraversabilityGrid::from_footholds(*m, RobotModel{});
+  const BodyPath first = BodyPathPrior().plan(grid, {2.0, -1.0}, {6.0, -1.0}, 7);
+  ASSERT_TRUE(first.found);
+  double rrt_connect = 0.0;
+  for (std::size_t k = 1; k < first.points.size(); ++k)
+    rrt_connect += (first.points[k] - first.points[k - 1]).norm();
+  for (BodyPathPlanner p :
+       {BodyPathPlanner::kRrtStar, BodyPathPlanner::kBitStar, BodyPathPlanner::kPrmStar}) {
+    // Budgeted in checks, not seconds, so a slow (sanitized) build finds the same.
+    BodyPathOptions o;
+    o.planner = p;
+    o.max_iterations = 3000;
+    o.max_time_s = o.optimize_time_s = 1e3;
+    const BodyPathPrior prior(o);
+    const BodyPath a = prior.plan(grid, {2.0, -1.0}, {6.0, -1.0}, 7);
+    ASSERT_TRUE(a.found) << to_string(p) << ": " << a.message;
+    EXPECT_FALSE(crosses_blocked_band(a.points)) << to_string(p);
+    EXPECT_EQ(a.points.front(), Eigen::Vector2d(2.0, -1.0));
+    EXPECT_EQ(a.points.back(), Eigen::Vector2d(6.0, -1.0));  // the goal itself, not its region
+    for (const auto& q : a.points) EXPECT_TRUE(grid.traversable(q));
+    double length = 0.0;
+    for (std::size_t k = 1; k < a.points.size(); ++k)
+      length += (a.points[k] - a.points[k - 1]).norm();
+    EXPECT_LT(length, 1.25 * rrt_connect) << to_string(p);  // no detour
+    // RRT* (no goal bias) draws only from the seeded sampler: reproducible.
+    // BIT* and PRM* use OMPL's own RNGs (and PRM* a second thread): not.
+    if (p == BodyPathPlanner::kRrtStar) {
+      EXPECT_EQ(prior.plan(grid, {2.0, -1.0}, {6.0, -1.0}, 7).points, a.points);
+    }
+  }
+  EXPECT_EQ(body_path_planner_from_string("bit_star"), BodyPathPlanner::kBitStar);
+  EXPECT_THROW(body_path_planner_from_string("astar"), Error);
 }
 
 TEST(ReferencePathErrors, E1AndE2OnHandMadePaths) {

@@ -109,6 +109,11 @@ def test_plan_result_arrays_and_statuses(flat):
     q.lookahead_steps = 7
     bad = footfall.FootstepPlanner().plan(q)
     assert bad.status == footfall.PlanStatus.invalid_request and "lookahead" in bad.message
+    q.lookahead_steps, q.body_planner = 2, "bit_star"
+    assert footfall.FootstepPlanner().plan(q).status == footfall.PlanStatus.success
+    q.body_planner = "astar"
+    with pytest.raises(ValueError, match="body path planner"):
+        footfall.FootstepPlanner().plan(q)
     assert off.cause == footfall.FailureCause.invalid_request
     assert r.cause == footfall.FailureCause.none
     assert "off the map" in off.message

@@ -242,8 +242,20 @@ long long parse_int(const std::string& s, const std::string& where) {
 }  // namespace
 
 SuiteInfo SuiteInfo::of(const Suite& s) {
-  return {s.name,  s.path,      s.text,       s.scorers,         s.compare,    s.com_rules,
-          s.seeds, s.max_steps, s.max_time_s, s.lookahead_steps, s.run_count()};
+  SuiteInfo i;
+  i.name = s.name;
+  i.path = s.path;
+  i.text = s.text;
+  i.scorers = s.scorers;
+  i.compare = s.compare;
+  i.com_rules = s.com_rules;
+  i.seeds = s.seeds;
+  i.max_steps = s.max_steps;
+  i.max_time_s = s.max_time_s;
+  i.lookahead_steps = s.lookahead_steps;
+  i.body_path_planner = s.body_path_planner;
+  i.total_runs = s.run_count();
+  return i;
 }
 
 std::span<const std::string_view> csv_columns() { return kColumns; }
@@ -381,8 +393,10 @@ std::string summary_markdown(const SuiteInfo& s, const std::vector<RunRow>& rows
   o << "footfall " << footfall::version() << "; " << s.scorers.size() << " scorers";
   if (!s.path.empty()) o << "; suite file `" << fs::path(s.path).filename().string() << "`";
   char buf[200];
-  std::snprintf(buf, sizeof buf, "; step budget %d; lookahead %d; %.1f s on %d thread%s.\n\n",
-                s.max_steps, s.lookahead_steps, seconds, threads, threads == 1 ? "" : "s");
+  std::snprintf(
+      buf, sizeof buf, "; step budget %d; lookahead %d; body paths %s; %.1f s on %d thread%s.\n\n",
+      s.max_steps, s.lookahead_steps, std::string(planners::to_string(s.body_path_planner)).c_str(),
+      seconds, threads, threads == 1 ? "" : "s");
   o << buf;
   o << "## Success rate per terrain kind and scorer\n\n"
        "Success: the COM ends within the goal tolerance. In brackets: the 95 % Wilson score "
@@ -667,6 +681,7 @@ json info_json(const SuiteInfo& s, const Shard& shard, int threads, double secon
           {"max_steps", s.max_steps},
           {"max_time_s", s.max_time_s},
           {"lookahead_steps", s.lookahead_steps},
+          {"body_path_planner", std::string(planners::to_string(s.body_path_planner))},
           {"total_runs", s.total_runs},
           {"shard", {shard.index, shard.count}},
           {"threads", threads},
@@ -756,6 +771,8 @@ void merge_outputs(const std::vector<std::string>& dirs, const std::string& out_
         s.max_steps = j.at("max_steps").get<int>();
         s.max_time_s = j.at("max_time_s").get<double>();
         s.lookahead_steps = j.value("lookahead_steps", planners::kDefaultLookaheadSteps);
+        s.body_path_planner = planners::body_path_planner_from_string(
+            j.value("body_path_planner", std::string("rrt_connect")));
         s.total_runs = j.at("total_runs").get<std::size_t>();
         count = n;
       } else if (text != s.text || j.at("suite").get<std::string>() != s.name) {

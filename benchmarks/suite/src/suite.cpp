@@ -251,6 +251,14 @@ Suite parse_suite(const std::string& text, const std::string& base_dir, const st
   if (j.contains("lookahead_steps"))
     s.lookahead_steps = static_cast<int>(
         integer(w, j.at("lookahead_steps"), "lookahead_steps", 0, planners::kMaxLookaheadSteps));
+  if (j.contains("body_path_planner")) {
+    try {
+      s.body_path_planner = planners::body_path_planner_from_string(
+          string(w, j.at("body_path_planner"), "body_path_planner"));
+    } catch (const Error& e) {
+      w.fail("body_path_planner", e.what());
+    }
+  }
   if (j.contains("budget")) {
     const json& b = j.at("budget");
     if (!b.is_object()) w.fail("budget", "must be an object");
@@ -619,6 +627,7 @@ BenchResult run_suite(const Suite& s, const BenchOptions& o) {
         q.max_time_s = s.max_time_s;
         q.max_steps_without_progress = s.max_steps_without_progress;
         q.lookahead_steps = s.lookahead_steps;
+        q.body_path.planner = s.body_path_planner;
         q.seed = s.seeds[r.seed];
         const planners::PlanResult p = planner.plan(q);
         result.rows[i] = row_of(s, r, p);

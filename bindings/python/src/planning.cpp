@@ -25,6 +25,7 @@ struct PyPlanRequest {
   int max_steps{2000};
   double max_time{10.0};
   int lookahead_steps{planners::kDefaultLookaheadSteps};
+  std::string body_planner{"rrt_connect"};
   std::uint64_t seed{1};
 
   planners::PlanRequest to_cpp() const {
@@ -39,6 +40,7 @@ struct PyPlanRequest {
     q.max_steps = max_steps;
     q.max_time_s = max_time;
     q.lookahead_steps = lookahead_steps;
+    q.body_path.planner = planners::body_path_planner_from_string(body_planner);
     q.seed = seed;
     return q;
   }
@@ -80,6 +82,8 @@ void define_planning(py::module_& m) {
       .def_readwrite("max_time", &PyPlanRequest::max_time)
       .def_readwrite("lookahead_steps", &PyPlanRequest::lookahead_steps,
                      "Dead-end check depth (0 = the scorer alone decides)")
+      .def_readwrite("body_planner", &PyPlanRequest::body_planner,
+                     "'rrt_connect', 'rrt_star', 'bit_star' or 'prm_star'")
       .def_readwrite("seed", &PyPlanRequest::seed)
       .def("__repr__", [](const PyPlanRequest& q) {
         return "PlanRequest(start=(" + std::to_string(q.start.x()) + ", " +

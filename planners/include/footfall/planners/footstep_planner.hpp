@@ -50,10 +50,27 @@ class TraversabilityGrid {
 };
 
 /// How the body path is found.
+/// The OMPL planner behind the body path (docs/planning.md compares them).
+enum class BodyPathPlanner : std::uint8_t {
+  kRrtConnect,  ///< "rrt_connect": stops at the first path (the default)
+  kRrtStar,     ///< "rrt_star": optimizes path length for optimize_time_s
+  kBitStar,     ///< "bit_star": optimizes path length for optimize_time_s
+  kPrmStar,     ///< "prm_star": optimizes path length for optimize_time_s
+};
+std::string_view to_string(BodyPathPlanner planner);
+/// @throws Error for an unknown name.
+BodyPathPlanner body_path_planner_from_string(std::string_view name);
+
 struct BodyPathOptions {
   TraversabilityOptions traversability{};
-  int max_iterations{20000};  ///< RRT-Connect iterations (deterministic budget)
-  double max_time_s{1.0};     ///< wall-clock budget; hitting it is reported
+  BodyPathPlanner planner{BodyPathPlanner::kRrtConnect};
+  /// Termination-condition checks (about one per planner iteration): the
+  /// deterministic budget.
+  int max_iterations{20000};
+  double max_time_s{1.0};  ///< wall-clock budget; hitting it is reported
+  /// An optimizing planner runs this long (at most max_time_s) and keeps its
+  /// shortest path; RRT-Connect stops at its first [s].
+  double optimize_time_s{0.05};
   double goal_clearance_m{0.0};
 };
 

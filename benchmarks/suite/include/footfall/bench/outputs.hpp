@@ -32,6 +32,7 @@ struct SuiteInfo {
   int max_steps{0};
   double max_time_s{0.0};
   int lookahead_steps{0};
+  planners::BodyPathPlanner body_path_planner{planners::BodyPathPlanner::kRrtConnect};
   std::size_t total_runs{0};
   static SuiteInfo of(const Suite& suite);
 };

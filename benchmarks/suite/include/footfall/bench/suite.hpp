@@ -63,6 +63,8 @@ struct Suite {
   /// The planner's dead-end check (PlanRequest::lookahead_steps); 0 compares
   /// the scorers alone.
   int lookahead_steps{planners::kDefaultLookaheadSteps};
+  /// OMPL's planner for the body paths (rrt_connect unless the suite says).
+  planners::BodyPathPlanner body_path_planner{planners::BodyPathPlanner::kRrtConnect};
   /// The paired comparison in the summary: labels of two scorers, or empty.
   std::optional<std::pair<std::string, std::string>> compare;
 
