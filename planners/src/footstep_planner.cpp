@@ -362,9 +362,10 @@ PlanResult FootstepPlanner::plan(const PlanRequest& q) const {
                leaves_a_way_on(model, t.next, q.lookahead_steps, work);
       };
       if (q.lookahead_steps > 0 && c.action >= 0 && !safe(chosen)) {
-        // A fall or a dead end: take the scorer's best among the rest that is
-        // neither. If every action is one, keep the first choice (its
-        // failure is what gets reported).
+        // A fall or a dead end: take the scorer's next best that is neither.
+        // If none is, keep the first choice: its failure is what gets
+        // reported. Each try may step every action twice over, so the time
+        // budget is checked between tries.
         const Choice first = c;
         const Transition first_chosen = chosen;
         excluded.reset();
@@ -372,7 +373,9 @@ PlanResult FootstepPlanner::plan(const PlanRequest& q) const {
         others.excluded = &excluded;
         do {
           excluded.set(static_cast<std::size_t>(c.action));
-          c = choose_action(model, s, scorer, others, rng, chosen, scratch);
+          c = since(t0) > q.max_time_s
+                  ? Choice{}
+                  : choose_action(model, s, scorer, others, rng, chosen, scratch);
         } while (c.action >= 0 && !safe(chosen));
         if (c.action < 0) {
           c = first;

@@ -294,6 +294,10 @@ TEST(FootstepPlanner, InvalidRequestsReturnAStatusAndAMessageNeverAThrow) {
   q = request(m, {1.0, 0.0, 0.0}, {6.0, 0.0});
   q.max_steps = 5;
   status(q, PlanStatus::kBudgetExhausted, "step budget ran out");
+  q = request(m, {1.0, 0.0, 0.0}, {6.0, 0.0});
+  q.max_time_s = 1e-9;  // spent before the first step
+  status(q, PlanStatus::kBudgetExhausted, "time budget ran out");
+  EXPECT_EQ(planner.plan(q).cause, FailureCause::kTimeBudget);
   // A goal enclosed by gaps: no body path.
   const auto enclosed = [] {
     HeightGrid g = flat_8_by_6();
