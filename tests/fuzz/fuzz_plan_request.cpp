@@ -47,6 +47,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   q.max_time_s = 0.05;
   q.body_path.max_iterations = 500;
   q.seed = static_cast<std::uint64_t>(size);
+  // The dead-end check's depth, out of range too (−1 … 5), and each body-path planner.
+  q.lookahead_steps = static_cast<int>(size % 7) - 1;
+  q.body_path.planner = static_cast<footfall::planners::BodyPathPlanner>((size / 7) % 4);
   const footfall::planners::PlanResult r = footfall::planners::FootstepPlanner().plan(q);
   (void)footfall::planners::plan_to_json(r, q);
   return 0;
