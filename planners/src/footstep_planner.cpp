@@ -133,10 +133,10 @@ namespace {
 /// A turning arc from the start pose when the goal lies well off the start
 /// heading: a crawl cannot turn on the spot easily, so the reference path
 /// first curves (radius 2.5 body lengths) until it faces the goal, toward
-/// the goal's side. A near goal inside that circle gets a tighter arc (half
-/// the radius). Not the other way round: a loop passes close to itself and
+/// the goal's side. A near goal inside that circle gets a tighter arc (half,
+/// then a quarter of the radius). Not the other way round: a loop passes close to itself and
 /// the nearest point of the path jumps between its turns. Empty when no turn
-/// is needed, the goal is inside both circles, or the arc leaves
+/// is needed, the goal is inside every circle, or the arc leaves
 /// traversable ground.
 std::vector<Eigen::Vector2d> turning_arc(const TraversabilityGrid& grid,
                                          const Eigen::Vector3d& start, const Eigen::Vector2d& goal,
@@ -166,6 +166,7 @@ std::vector<Eigen::Vector2d> turning_arc(const TraversabilityGrid& grid,
   };
   std::vector<Eigen::Vector2d> arc = arc_of(radius);
   if (arc.empty()) arc = arc_of(0.5 * radius);
+  if (arc.empty()) arc = arc_of(0.25 * radius);
   return arc;
 }
 

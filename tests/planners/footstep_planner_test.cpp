@@ -185,12 +185,13 @@ TEST(FootstepPlanner, AUTurnToAGoalBehindSucceeds) {
 }
 
 // Goals all around a start facing +x, near and far, ahead, aside and
-// behind: the planner turns (an arc toward the goal's side, a tighter one for
-// a near goal behind) and the dead-end check keeps the greedy scorer out of
+// behind: the planner turns (an arc toward the goal's side, tighter ones for
+// near goals aside and behind) and the dead-end check keeps the greedy scorer out of
 // stances it cannot leave at the end of a turn.
 const std::vector<Eigen::Vector2d> kGoalsAllAround{
-    {1.5, 0.0}, {1.0, 0.5},  {4.0, -2.5}, {4.0, 2.5}, {6.5, -1.0}, {7.0, 0.0}, {5.0, 1.0},
-    {7.0, 2.5}, {4.0, -1.5}, {2.0, -2.0}, {2.0, 2.0}, {1.0, -2.0}, {3.0, 0.3}, {3.5, -0.8}};
+    {1.5, 0.0}, {1.0, 0.5},  {4.0, -2.5}, {4.0, 2.5},  {6.5, -1.0},
+    {7.0, 0.0}, {5.0, 1.0},  {7.0, 2.5},  {4.0, -1.5}, {2.0, -2.0},
+    {2.0, 2.0}, {1.0, -2.0}, {3.0, 0.3},  {3.5, -0.8}, {4.1, 0.55}};
 
 TEST(FootstepPlanner, TurnsToGoalsAllAroundTheStart) {
   const auto m = map();
@@ -225,7 +226,7 @@ TEST(FootstepPlanner, LookaheadZeroLeavesTheScorerAloneAndIsChecked) {
     EXPECT_EQ(r.dead_ends_avoided, 0);
     greedy_successes += r.status == PlanStatus::kSuccess;
   }
-  // The greedy scorer alone does not turn to every goal (measured: 11 of 14).
+  // The greedy scorer alone does not turn to every goal (measured: 10 of 15).
   EXPECT_LT(greedy_successes, static_cast<int>(kGoalsAllAround.size()));
   PlanRequest q = request(m, {1.0, 0.0, 0.0}, {6.0, 0.0});
   for (int bad : {-1, kMaxLookaheadSteps + 1}) {
