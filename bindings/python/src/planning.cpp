@@ -146,7 +146,10 @@ void define_planning(py::module_& m) {
             py::gil_scoped_release release;
             return p.plan(request);
           },
-          py::arg("request"), "Never raises for a bad request: see PlanResult.status.")
+          py::arg("request"),
+          "A failed or invalid plan is PlanResult.status, not an exception; a scorer that "
+          "cannot be made (an unknown name, 'learned' without weights) or an unknown "
+          "body-planner name raises ValueError.")
       .def_static(
           "to_json",
           [](const PlanResult& r, const PyPlanRequest& q) {
