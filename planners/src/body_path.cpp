@@ -182,12 +182,12 @@ BodyPath BodyPathPrior::plan(const TraversabilityGrid& grid, const Eigen::Vector
   // A tree grown toward samples alone (RRT* without goal bias, whose draw
   // would come from OMPL's RNG) reaches a goal region, not a point: one
   // traversability cell; the goal itself is appended below.
-  if (optimizing)
+  if (optimizing) {
     pdef->setStartAndGoalStates(s, e, g.cell_m);
-  else
-    pdef->setStartAndGoalStates(s, e);
-  if (optimizing)
     pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+  } else {
+    pdef->setStartAndGoalStates(s, e);
+  }
   const ob::PlannerPtr planner =
       make_planner(options_.planner, si, std::max(4.0 * g.cell_m, 0.05 * extent));
   planner->setProblemDefinition(pdef);

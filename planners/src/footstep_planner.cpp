@@ -134,10 +134,10 @@ namespace {
 /// heading: a crawl cannot turn on the spot easily, so the reference path
 /// first curves (radius 2.5 body lengths) until it faces the goal, toward
 /// the goal's side. A near goal inside that circle gets a tighter arc (half,
-/// then a quarter of the radius). Not the other way round: a loop passes close to itself and
-/// the nearest point of the path jumps between its turns. Empty when no turn
-/// is needed, the goal is inside every circle, or the arc leaves
-/// traversable ground.
+/// then a quarter of the radius). Not the other way round: a loop passes
+/// close to itself and the nearest point of the path jumps between its
+/// turns. Empty when no turn is needed, the goal is inside every circle, or
+/// the arc leaves traversable ground.
 std::vector<Eigen::Vector2d> turning_arc(const TraversabilityGrid& grid,
                                          const Eigen::Vector3d& start, const Eigen::Vector2d& goal,
                                          double radius) {
@@ -164,10 +164,9 @@ std::vector<Eigen::Vector2d> turning_arc(const TraversabilityGrid& grid,
     }
     return {};
   };
-  std::vector<Eigen::Vector2d> arc = arc_of(radius);
-  if (arc.empty()) arc = arc_of(0.5 * radius);
-  if (arc.empty()) arc = arc_of(0.25 * radius);
-  return arc;
+  for (double fraction : {1.0, 0.5, 0.25})
+    if (std::vector<Eigen::Vector2d> arc = arc_of(fraction * radius); !arc.empty()) return arc;
+  return {};
 }
 
 PlanResult invalid(std::string message) {
@@ -245,6 +244,47 @@ bool leaves_a_way_on(const StepModel& model, const State& s, int depth,
   return false;
 }
 
+/// Working space of choose_leaving_a_way_on, kept across steps (no
+/// allocation in the step loop).
+struct DeadEndSearch {
+  std::bitset<kMaxActions> excluded;
+  std::vector<Transition> work;  ///< one transition per lookahead level
+  Transition first;
+  bool avoided{false};  ///< the last call took another action than the scorer's first
+};
+
+/// The scorer's greedy choice from `s`, unless it falls or leaves no chain of
+/// `lookahead` more stable steps: then the scorer's next best that does. If
+/// none does (or the time budget, `max_time_s` since `t0`, is spent), the
+/// first choice stands: its failure is what gets reported. Each try may step
+/// every action twice over.
+Choice choose_leaving_a_way_on(const StepModel& model, const State& s, const Scorer& scorer,
+                               Rng& rng, int lookahead, Clock::time_point t0, double max_time_s,
+                               Transition& chosen, Transition& scratch, DeadEndSearch& d) {
+  d.avoided = false;
+  PolicyOptions options{};
+  Choice c = choose_action(model, s, scorer, options, rng, chosen, scratch);
+  const auto safe = [&](const Transition& t) {
+    return t.outcome == StepOutcome::kStable && leaves_a_way_on(model, t.next, lookahead, d.work);
+  };
+  if (lookahead <= 0 || c.action < 0 || safe(chosen)) return c;
+  const Choice first = c;
+  d.first = chosen;
+  d.excluded.reset();
+  options.excluded = &d.excluded;
+  do {
+    d.excluded.set(static_cast<std::size_t>(c.action));
+    c = since(t0) > max_time_s ? Choice{}
+                               : choose_action(model, s, scorer, options, rng, chosen, scratch);
+  } while (c.action >= 0 && !safe(chosen));
+  if (c.action >= 0) {
+    d.avoided = true;
+    return c;
+  }
+  chosen = d.first;
+  return first;
+}
+
 void record_state(const State& s, PlanResult& r) {
   r.com_track.push_back(s.stance.body.p_WB);
   r.margins.push_back(s.support.margin_m);
@@ -285,10 +325,6 @@ PlanResult FootstepPlanner::plan(const PlanRequest& q) const {
       return r;
     }
     r.body_path = path.points;
-    double length = 0.0;
-    for (std::size_t k = 1; k < path.points.size(); ++k)
-      length += (path.points[k] - path.points[k - 1]).norm();
-    r.path_length_m = length;
 
     const auto t_steps = Clock::now();
     StepModelConfig config;
@@ -300,6 +336,7 @@ PlanResult FootstepPlanner::plan(const PlanRequest& q) const {
     config.keep_feet_on_their_side = true;  // the planner turns
     config.reward = q.reward;
     const StepModel model(config, ReferencePath(path.points));
+    r.path_length_m = model.path().length_m();
     const HandTunedScorer hand(q.robot);
     const Scorer& scorer = q.scorer ? *q.scorer : hand;
     Transition chosen, scratch;
@@ -325,9 +362,8 @@ PlanResult FootstepPlanner::plan(const PlanRequest& q) const {
       return r;
     }
     Rng rng(q.seed);
-    const PolicyOptions policy{};
-    std::bitset<kMaxActions> excluded;
-    std::vector<Transition> work(static_cast<std::size_t>(q.lookahead_steps));
+    DeadEndSearch dead_end;
+    dead_end.work.resize(static_cast<std::size_t>(q.lookahead_steps));
     r.status = PlanStatus::kBudgetExhausted;
     r.cause = FailureCause::kStepBudget;
     r.message = "the step budget ran out";
@@ -357,34 +393,9 @@ PlanResult FootstepPlanner::plan(const PlanRequest& q) const {
         break;
       }
       const Leg leg = s.stance.next_leg;
-      Choice c = choose_action(model, s, scorer, policy, rng, chosen, scratch);
-      const auto safe = [&](const Transition& t) {
-        return t.outcome == StepOutcome::kStable &&
-               leaves_a_way_on(model, t.next, q.lookahead_steps, work);
-      };
-      if (q.lookahead_steps > 0 && c.action >= 0 && !safe(chosen)) {
-        // A fall or a dead end: take the scorer's next best that is neither.
-        // If none is, keep the first choice: its failure is what gets
-        // reported. Each try may step every action twice over, so the time
-        // budget is checked between tries.
-        const Choice first = c;
-        const Transition first_chosen = chosen;
-        excluded.reset();
-        PolicyOptions others = policy;
-        others.excluded = &excluded;
-        do {
-          excluded.set(static_cast<std::size_t>(c.action));
-          c = since(t0) > q.max_time_s
-                  ? Choice{}
-                  : choose_action(model, s, scorer, others, rng, chosen, scratch);
-        } while (c.action >= 0 && !safe(chosen));
-        if (c.action < 0) {
-          c = first;
-          chosen = first_chosen;
-        } else {
-          ++r.dead_ends_avoided;
-        }
-      }
+      const Choice c = choose_leaving_a_way_on(model, s, scorer, rng, q.lookahead_steps, t0,
+                                               q.max_time_s, chosen, scratch, dead_end);
+      r.dead_ends_avoided += dead_end.avoided ? 1 : 0;
       if (c.action < 0) {
         r.status = PlanStatus::kStuck;
         r.cause = FailureCause::kNoReachableFoothold;
