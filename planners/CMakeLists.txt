@@ -9,7 +9,13 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_library(footfall_planners SHARED
   src/body_path.cpp
+  src/dead_end_check.cpp
   src/footstep_planner.cpp
+  src/plan_drawing.cpp
+  src/plan_io.cpp
+  src/plan_status.cpp
+  src/traversability.cpp
+  src/turning_arc.cpp
 )
 add_library(footfall::planners ALIAS footfall_planners)
 set_target_properties(footfall_planners PROPERTIES OUTPUT_NAME footfall_planners

@@ -24,7 +24,7 @@
 #include "footfall/error.hpp"
 #include "footfall/model/rng.hpp"
 #include "footfall/name_table.hpp"
-#include "footfall/planners/footstep_planner.hpp"
+#include "footfall/planners/body_path.hpp"
 #include "footfall/planners/ompl_info.hpp"
 
 namespace footfall::planners {

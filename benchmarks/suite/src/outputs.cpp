@@ -473,7 +473,7 @@ std::string summary_markdown(const SuiteInfo& s, const std::vector<RunRow>& rows
 
   o << "## Why runs did not succeed\n\n| scorer |";
   std::vector<FailureCause> causes;
-  for (int c = 1; c <= static_cast<int>(FailureCause::kTimeBudget); ++c)
+  for (int c = 1; c < planners::kFailureCauseCount; ++c)
     causes.push_back(static_cast<FailureCause>(c));
   for (FailureCause c : causes) o << " " << planners::to_string(c) << " |";
   o << "\n|---|";
@@ -547,11 +547,9 @@ std::string ompl_log(const SuiteInfo& s, const std::vector<RunRow>& rows, double
   o << seconds << " seconds spent to collect the data\n";
   o << "3 enum types\n";
   o << "status";
-  for (int k = 0; k <= static_cast<int>(PlanStatus::kBudgetExhausted); ++k)
-    o << "|" << planners::to_string(static_cast<PlanStatus>(k));
+  for (std::string_view name : planners::plan_status_names()) o << "|" << name;
   o << "\ncause";
-  for (int k = 0; k <= static_cast<int>(FailureCause::kTimeBudget); ++k)
-    o << "|" << planners::to_string(static_cast<FailureCause>(k));
+  for (std::string_view name : planners::failure_cause_names()) o << "|" << name;
   o << "\nkind";
   for (const auto& k : kinds) o << "|" << k;
   o << "\n";

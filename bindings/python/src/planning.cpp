@@ -62,7 +62,7 @@ void define_planning(py::module_& m) {
   {
     py::enum_<FailureCause> causes(m, "FailureCause",
                                    "Why a plan did not succeed (finer than PlanStatus).");
-    for (int k = 0; k <= static_cast<int>(FailureCause::kTimeBudget); ++k) {
+    for (int k = 0; k < planners::kFailureCauseCount; ++k) {
       const auto c = static_cast<FailureCause>(k);
       causes.value(std::string(planners::to_string(c)).c_str(), c);
     }

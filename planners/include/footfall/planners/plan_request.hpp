@@ -1,0 +1,94 @@
+#pragma once
+/// @file
+/// One planning call's input (PlanRequest) and output (PlanResult), as
+/// Ruckig's input and output structs.
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "footfall/learning/reward.hpp"
+#include "footfall/learning/scorer.hpp"
+#include "footfall/model/foothold_map.hpp"
+#include "footfall/model/leg.hpp"
+#include "footfall/model/robot_model.hpp"
+#include "footfall/planners/body_path.hpp"
+#include "footfall/planners/plan_status.hpp"
+#include "footfall/stability/com_rule.hpp"
+
+namespace footfall::planners {
+
+/// A foot placement in the world frame `map` (REP-103).
+struct Footstep {
+  Leg leg{Leg::kLF};
+  Eigen::Vector3d position_W{Eigen::Vector3d::Zero()};
+  Eigen::Vector3d normal_W{Eigen::Vector3d::UnitZ()};
+  int step_index{0};
+};
+
+/// PlanRequest::lookahead_steps by default, and its largest value (each level
+/// may try every action).
+inline constexpr int kDefaultLookaheadSteps = 2;
+inline constexpr int kMaxLookaheadSteps = 4;
+
+struct PlanRequest {
+  std::shared_ptr<const FootholdMap> map{};
+  Eigen::Vector3d start{Eigen::Vector3d::Zero()};  ///< x, y [m], yaw [rad]
+  Eigen::Vector2d goal{Eigen::Vector2d::Zero()};   ///< x, y [m]
+  double goal_tolerance_m{0.15};
+  std::shared_ptr<const Scorer> scorer{};  ///< null: the hand-tuned scorer
+  RobotModel robot{};
+  ComRule com_rule{ComRule::kIncentre};
+  std::string grid{"nav144"};  ///< action grid preset (its cell is the robot's)
+  /// The step reward the scorers see; planning rewards progress.
+  RewardOptions reward{.progress_per_m = kNavigationProgressReward};
+  int max_steps{2000};
+  double max_time_s{10.0};
+  /// Stop as kStuck (kNoProgress) when the body has not moved 1 cm further
+  /// along the body path in this many steps; 0 = never.
+  int max_steps_without_progress{300};
+  /// Dead-end check: the chosen step must be stable and leave a chain of
+  /// `lookahead_steps` more stable steps (tried with the cheap screening
+  /// pass); otherwise the scorer's next best is taken. A greedy scorer looks
+  /// one step ahead and walks into stances it cannot leave, most often at the
+  /// end of a turn. 0 = off: the scorer alone decides (a fall it picks ends
+  /// the plan). At most kMaxLookaheadSteps.
+  int lookahead_steps{kDefaultLookaheadSteps};
+  std::uint64_t seed{1};
+  BodyPathOptions body_path{};
+};
+
+/// Where a plan's time went [s].
+struct PlanTimings {
+  double traversability_s{0.0};
+  double body_path_s{0.0};
+  double footsteps_s{0.0};
+  double total_s{0.0};
+};
+
+struct PlanResult {
+  PlanStatus status{PlanStatus::kInvalidRequest};
+  FailureCause cause{FailureCause::kInvalidRequest};
+  std::string message;
+  std::vector<Footstep> footsteps;         ///< in order; the first four are the start stance
+  std::vector<Eigen::Vector3d> com_track;  ///< COM after the start and after each step
+  std::vector<double> margins;             ///< per COM position [m]
+  std::vector<double> scores;              ///< per step (the scorer's value)
+  std::vector<Eigen::Vector2d> body_path;  ///< the reference path followed
+  std::vector<std::array<Eigen::Vector2d, 3>> support_triangles;  ///< per COM position
+  int steps{0};
+  /// Steps where the scorer's choice fell or led into a dead end and the
+  /// lookahead took another (see PlanRequest::lookahead_steps).
+  int dead_ends_avoided{0};
+  double distance_to_goal_m{0.0};
+  double path_length_m{0.0};
+  PlanTimings timings{};
+
+  /// True when the plan reached the goal.
+  [[nodiscard]] bool ok() const { return status == PlanStatus::kSuccess; }
+};
+
+}  // namespace footfall::planners

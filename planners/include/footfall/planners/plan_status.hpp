@@ -1,0 +1,48 @@
+#pragma once
+/// @file
+/// How a plan ended: a status, as OMPL's PlannerStatus, and a finer cause.
+
+#include <cstdint>
+#include <span>
+#include <string_view>
+
+namespace footfall::planners {
+
+enum class PlanStatus : std::uint8_t {
+  kSuccess,          ///< "success": the COM is within the goal tolerance
+  kFell,             ///< "fell": the chosen step's margin went below zero
+  kStuck,            ///< "stuck": no reachable foothold
+  kNoBodyPath,       ///< "no_body_path": OMPL found no body path
+  kInvalidRequest,   ///< "invalid_request": the request is malformed
+  kBudgetExhausted,  ///< "budget_exhausted": the step or time budget ran out
+};
+std::string_view to_string(PlanStatus status);
+/// @throws Error for an unknown name.
+PlanStatus plan_status_from_string(std::string_view name);
+/// Every status name, in enum order.
+std::span<const std::string_view> plan_status_names();
+inline constexpr int kPlanStatusCount = 6;
+
+/// Why a plan did not succeed: finer than the status (kStuck has two causes,
+/// kBudgetExhausted two budgets).
+enum class FailureCause : std::uint8_t {
+  kNone,                 ///< "none": success
+  kInvalidRequest,       ///< "invalid_request": malformed (NaN, off the map, bad budgets)
+  kGoalBlocked,          ///< "goal_blocked": the body cannot stand at the goal
+  kStartBlocked,         ///< "start_blocked": a start foot has no valid foothold
+  kNoBodyPath,           ///< "no_body_path"
+  kUnstableStart,        ///< "unstable_start": the start stance has a negative margin
+  kNoReachableFoothold,  ///< "no_reachable_foothold": every action of the leg is masked
+  kMarginBelowZero,      ///< "margin_below_zero": the best step falls
+  kNoProgress,           ///< "no_progress": stuck, moving but not along the body path
+  kStepBudget,           ///< "step_budget": the step budget ran out
+  kTimeBudget,           ///< "time_budget": the time budget ran out
+};
+std::string_view to_string(FailureCause cause);
+/// @throws Error for an unknown name.
+FailureCause failure_cause_from_string(std::string_view name);
+/// Every cause name, in enum order.
+std::span<const std::string_view> failure_cause_names();
+inline constexpr int kFailureCauseCount = 11;
+
+}  // namespace footfall::planners

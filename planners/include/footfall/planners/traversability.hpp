@@ -1,0 +1,47 @@
+#pragma once
+/// @file
+/// A coarse grid of body positions over a foothold map: traversable or not,
+/// and a cost. The body-path prior plans over it.
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "footfall/model/foothold_map.hpp"
+#include "footfall/model/robot_model.hpp"
+
+namespace footfall::planners {
+
+/// Where the body can go: a coarse grid over the foothold map.
+struct TraversabilityOptions {
+  double cell_m{0.1};              ///< coarse cell [m]
+  double footprint_radius_m{0.0};  ///< disc checked around a body position; 0 = from the robot [m]
+  double min_valid_fraction{0.4};  ///< of the footholds inside the disc
+  double slope_weight{2.0};        ///< cost per radian of mean slope
+  double roughness_weight{100.0};  ///< cost per metre of mean roughness
+  /// Largest spread of foothold heights under the body, as a multiple of the
+  /// robot's max_step_height_m: a wall or a deep step is not traversable.
+  double max_height_spread_steps{2.0};
+};
+
+/// A coarse grid of body positions: traversable or not, and a cost ≥ 1.
+class TraversabilityGrid {
+ public:
+  TraversabilityGrid() = default;
+  /// @throws Error for invalid options or an empty map.
+  static TraversabilityGrid from_footholds(const FootholdMap& map, const RobotModel& robot,
+                                           const TraversabilityOptions& options = {});
+  [[nodiscard]] bool traversable(const Eigen::Vector2d& p_W) const;
+  [[nodiscard]] double cost(const Eigen::Vector2d& p_W) const;  ///< +∞ where not traversable
+  const GridGeometry& geometry() const { return geometry_; }
+  [[nodiscard]] double valid_fraction(const Eigen::Vector2d& p_W) const;
+
+ private:
+  std::optional<std::size_t> index_of(const Eigen::Vector2d& p_W) const;  ///< none off the grid
+
+  GridGeometry geometry_{};
+  std::vector<float> fraction_, cost_;
+};
+
+}  // namespace footfall::planners
