@@ -24,6 +24,8 @@ add_library(footfall_core SHARED
   src/learning/weights_io.cpp
   src/model/action_grid.cpp
   src/model/foothold_map.cpp
+  src/model/foothold_presets.cpp
+  src/model/level_areas.cpp
   src/model/leg.cpp
   src/model/leg_kinematics.cpp
   src/model/reference_path.cpp

@@ -38,6 +38,7 @@ add_executable(footfall_terrain_tests
   terrain/terrain_test.cpp
   terrain/generators_test.cpp
   terrain/manifest_test.cpp
+  terrain/real_map_footholds_test.cpp
 )
 target_link_libraries(footfall_terrain_tests PRIVATE footfall::terrain footfall_test_support
                       nlohmann_json::nlohmann_json

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "footfall/error.hpp"
+#include "footfall/model/foothold_presets.hpp"
 #include "quiet_stderr.hpp"
 
 namespace footfall::cli {
@@ -23,7 +24,7 @@ std::vector<OptionSpec> sample_option_specs() {
 
 std::vector<OptionSpec> model_option_specs(const std::string& default_com) {
   std::vector<OptionSpec> specs{
-      {"robot", "NAME", "robot preset: small or medium", ""},
+      {"robot", "NAME", "robot preset: small, medium or large", ""},
       {"grid", "NAME", "action grid: seed70, seed70-zero or nav144", ""},
       {"com", "RULE", "COM shift rule: fixed, centroid, incentre or refine", default_com},
       {"terrain", "FILE",
@@ -56,8 +57,10 @@ std::vector<double> number_list(const Args& args, const std::string& name, std::
   return out;
 }
 
-terrain::SampleOptions sample_options(const Args& args, double default_cell_m) {
+terrain::SampleOptions sample_options(const Args& args, double default_cell_m,
+                                      const RobotModel& robot) {
   terrain::SampleOptions o;
+  o.foothold = foothold_options(robot);
   o.cell_m = args.given("cell") ? args.number("cell", 1e-4, 10.0) : default_cell_m;
   o.ceiling_clearance_m = args.number("clearance", 1e-3, 100.0);
   if (args.given("max-surface-z")) o.max_surface_z_m = args.number("max-surface-z", -1e4, 1e4);
@@ -90,7 +93,7 @@ StepModel make_model(const Args& args, ComRule rule, const RobotModel* robot_def
     return StepModel(c, ReferencePath::straight(Eigen::Vector2d::Zero(), 0.0, kFlatPathLength_m));
   }
   const terrain::Terrain t = load_terrain_file(args.str("terrain"));
-  auto map = std::make_shared<FootholdMap>(t.sample(sample_options(args, c.grid.cell_m)));
+  auto map = std::make_shared<FootholdMap>(t.sample(sample_options(args, c.grid.cell_m, c.robot)));
   const GridGeometry& g = map->geometry();
   const double mid_y = 0.5 * (g.origin_W.y() + g.max_W().y());
   Eigen::Vector2d start(g.origin_W.x() + kEdgeInset_m, mid_y);

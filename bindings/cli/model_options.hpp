@@ -20,7 +20,9 @@ std::vector<OptionSpec> model_option_specs(const std::string& default_com);
 
 /// --cell, --clearance, --max-surface-z: how a terrain is sampled into footholds.
 std::vector<OptionSpec> sample_option_specs();
-terrain::SampleOptions sample_options(const Args& args, double default_cell_m);
+/// The sampling options the flags give, with `robot`'s foothold thresholds.
+terrain::SampleOptions sample_options(const Args& args, double default_cell_m,
+                                      const RobotModel& robot = RobotModel{});
 
 /// "x,y" or "x,y,yaw" as numbers; `count` of them (0: any number, at least
 /// one). @throws Error naming the option.

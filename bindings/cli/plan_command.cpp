@@ -37,7 +37,7 @@ Args plan_args() {
        "learned weights (default: data/weights/navigation.json, from footfall train --preset "
        "navigation)",
        ""},
-      {"robot", "NAME", "robot preset: small or medium", "small"},
+      {"robot", "NAME", "robot preset: small, medium or large", "small"},
       {"com", "RULE", "COM shift rule: fixed, centroid, incentre or refine", "incentre"},
       {"grid", "NAME", "action grid: nav144 (turns), seed70 or seed70-zero", "nav144"},
       {"steps", "N", "step budget", "2000"},
@@ -106,7 +106,8 @@ int plan_command(std::span<char* const> argv) {
         load_weights(a.given("weights") ? a.str("weights") : default_weights_path()));
   q.scorer = make_scorer(scorer, weights, q.robot);
   const terrain::Terrain t = load_terrain_file(a.str("terrain"));
-  const auto map = std::make_shared<FootholdMap>(t.sample(sample_options(a, q.robot.grid_cell_m)));
+  const auto map =
+      std::make_shared<FootholdMap>(t.sample(sample_options(a, q.robot.grid_cell_m, q.robot)));
   q.map = map;
   const planners::PlanResult plan = planners::FootstepPlanner().plan(q);
   std::printf("%s: %s, %d steps, %.2f m to the goal, body path %.2f m, %.3f s (%s)\n",

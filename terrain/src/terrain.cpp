@@ -363,7 +363,11 @@ HeightGrid Terrain::heights(const SampleOptions& options) const {
 }
 
 FootholdMap Terrain::sample(const SampleOptions& options) const {
-  return FootholdMap::from_heights(heights(options), options.foothold, "terrain sample");
+  // Heights read from voxels are quantised to the octree's resolution: the
+  // roughness and edge limits allow for that (FootholdOptions).
+  FootholdOptions foothold = options.foothold;
+  if (foothold.height_resolution_m == 0.0) foothold.height_resolution_m = resolution_m();
+  return FootholdMap::from_heights(heights(options), foothold, "terrain sample");
 }
 
 OctreeInfo read_octree_info(const std::string& path) { return Terrain::load(path).info(); }

@@ -4,8 +4,11 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 #include <set>
+#include <string_view>
 
+#include "footfall/model/foothold_presets.hpp"
 #include "test_support.hpp"
 
 namespace footfall {
@@ -91,10 +94,90 @@ TEST(FootholdMap, RoughCellsAreInvalid) {
   for (int j = 0; j < 20; ++j)
     for (int i = 0; i < 20; ++i) g.at(i, j) = ((i + j) % 2 == 0) ? 0.025F : 0.0F;  // 2.5 cm chequer
   FootholdOptions o;
-  o.edge_height_m = 0.05;  // not edges: only rough
+  o.edge_height_m = 0.05;    // not edges: only rough
+  o.estimate_noise = false;  // a map rough everywhere looks like noise: judge it as exact
   const FootholdMap map = FootholdMap::from_heights(g, o);
   EXPECT_EQ(map.cell(10, 10).reason, FootholdReason::kTooRough);
   EXPECT_GT(map.cell(10, 10).roughness_m, 0.01);
+}
+
+/// A floor at z = 0 with seeded Gaussian noise of `sigma` [m].
+HeightGrid noisy_floor(double sigma, double cell = 0.02, int n = 100) {
+  HeightGrid g = grid(n, n, cell);
+  std::mt19937 rng(7);
+  std::normal_distribution<float> noise(0.0F, static_cast<float>(sigma));
+  for (float& h : g.height_m) h = noise(rng);
+  return g;
+}
+
+/// The share of valid cells away from the border.
+double interior_valid_share(const FootholdMap& map) {
+  const GridGeometry& g = map.geometry();
+  int valid = 0, all = 0;
+  for (int j = 5; j < g.ny - 5; ++j)
+    for (int i = 5; i < g.nx - 5; ++i, ++all) valid += map.cell(i, j).valid() ? 1 : 0;
+  return static_cast<double>(valid) / all;
+}
+
+TEST(FootholdMap, ANoisyFloorIsJudgedAgainstItsEstimatedNoise) {
+  EXPECT_NEAR(FootholdMap::from_heights(noisy_floor(0.006)).noise_m(), 0.006, 0.0015);
+  // 12 mm of noise: the estimate stops at its cap (1 cm), which is enough.
+  const HeightGrid floor = noisy_floor(0.012);
+  const FootholdMap map = FootholdMap::from_heights(floor);
+  EXPECT_DOUBLE_EQ(map.noise_m(), FootholdOptions{}.max_noise_estimate_m);
+  EXPECT_GE(interior_valid_share(map), 0.95);
+  FootholdOptions exact;
+  exact.estimate_noise = false;
+  EXPECT_LT(interior_valid_share(FootholdMap::from_heights(floor, exact)), 0.8);
+}
+
+TEST(FootholdMap, TheNoiseEstimateIsCappedSoARoughFieldStaysRough) {
+  HeightGrid g = grid(40, 40, 0.02);
+  for (int j = 0; j < 40; ++j)
+    for (int i = 0; i < 40; ++i) g.at(i, j) = ((i + j) % 2 == 0) ? 0.05F : 0.0F;  // 5 cm chequer
+  FootholdOptions o;
+  o.edge_height_m = 0.1;  // not edges: only rough
+  const FootholdMap map = FootholdMap::from_heights(g, o);
+  EXPECT_DOUBLE_EQ(map.noise_m(), o.max_noise_estimate_m);
+  EXPECT_EQ(map.cell(20, 20).reason, FootholdReason::kTooRough);
+}
+
+TEST(FootholdMap, AVoxelQuantisedRampIsNotAStaircaseOfEdges) {
+  // A 10° ramp at 3 cm cells, its heights rounded to 3 cm voxels as an
+  // octree stores them: every voxel boundary is a 3 cm jump.
+  const double q = 0.03;
+  HeightGrid g = grid(100, 40, q);
+  for (int j = 0; j < 40; ++j)
+    for (int i = 0; i < 100; ++i)
+      g.at(i, j) = static_cast<float>(q * std::round(std::tan(0.1745) * (i + 0.5) * q / q));
+  FootholdOptions o = FootholdOptions{};
+  o.foot_radius_m = 0.03;
+  o.edge_height_m = 0.05;
+  o.min_edge_distance_m = 0.03;
+  o.height_resolution_m = q;
+  EXPECT_GE(interior_valid_share(FootholdMap::from_heights(g, o)), 0.95);
+  o.height_resolution_m = 0.0;  // judged as exact heights, the voxel steps are rough
+  o.edge_height_m = 0.02;       // and, with a small-foot edge, edges
+  EXPECT_LT(interior_valid_share(FootholdMap::from_heights(g, o)), 0.5);
+}
+
+TEST(FootholdMap, EachRobotPresetHasItsThresholds) {
+  EXPECT_EQ(foothold_options(robot_preset("small")).edge_height_m, FootholdOptions{}.edge_height_m);
+  EXPECT_EQ(foothold_options(robot_preset("small")).max_roughness_m,
+            FootholdOptions{}.max_roughness_m);
+  double last_radius = 0.0;
+  for (std::string_view name : robot_preset_names()) {
+    const RobotModel robot = robot_preset(name);
+    const FootholdOptions o = foothold_options(robot);
+    EXPECT_NO_THROW(o.validate()) << name;
+    EXPECT_GT(o.foot_radius_m, last_radius) << name;  // listed small to large
+    EXPECT_GE(o.edge_height_m, 0.25 * robot.max_step_height_m - 1e-12) << name;
+    EXPECT_EQ(o.min_edge_distance_m, o.foot_radius_m) << name;
+    last_radius = o.foot_radius_m;
+  }
+  RobotModel custom = robot_preset("medium");
+  custom.name = "custom";
+  EXPECT_DOUBLE_EQ(foot_radius_m(custom), custom.leg_length_m() / 16.0);
 }
 
 TEST(FootholdMap, BadGridsAndOptionsAreRefused) {

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -124,6 +125,34 @@ TEST(StepModelTerrain, StepsHigherThanTheRobotCanTakeAreMasked) {
     for (Leg leg : kLegs) climbed = climbed || f.stance.foot(leg).z() > 0.01;
   }
   EXPECT_TRUE(climbed);
+}
+
+/// How many of LF's actions (after LH's first stable step) land on the riser
+/// ahead, and how many are masked as too high.
+std::array<int, 2> lf_onto_riser(float rise) {
+  const StepModel model = terrain_model(step_map(0.78, rise));
+  const State s = model.start().next;
+  Transition t;
+  int a = 0;
+  while (model.step(s, a, t) != StepOutcome::kStable) ++a;
+  const State lf = t.next;
+  std::array<int, 2> count{0, 0};
+  for (int b = 0; b < model.action_count(); ++b) {
+    const StepOutcome o = model.step(lf, b, t);
+    count[0] += o != StepOutcome::kInfeasible && t.next.stance.foot(Leg::kLF).z() > 0.5 * rise;
+    count[1] += o == StepOutcome::kInfeasible && t.masked_by == MaskReason::kStepTooHigh;
+  }
+  return count;
+}
+
+TEST(StepModelTerrain, AStepOfExactlyTheMaxStepHeightIsAllowedAndOneMillimetreMoreIsNot) {
+  const float limit = static_cast<float>(RobotModel{}.max_step_height_m);  // 0.08F > 0.08
+  const std::array<int, 2> at_limit = lf_onto_riser(limit);
+  EXPECT_GT(at_limit[0], 0) << "no foot lands on a riser of exactly the limit";
+  EXPECT_EQ(at_limit[1], 0);
+  const std::array<int, 2> above = lf_onto_riser(limit + 0.001F);
+  EXPECT_EQ(above[0], 0);
+  EXPECT_GT(above[1], 0);
 }
 
 TEST(StepModelTerrain, AStartOnInvalidGroundIsAnError) {

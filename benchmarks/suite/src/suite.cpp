@@ -1,6 +1,7 @@
 // Suite manifests and the runner.
 
 #include "footfall/bench/suite.hpp"
+#include "footfall/model/foothold_presets.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -490,6 +491,7 @@ std::vector<Run> expand(const Suite& s) {
 std::shared_ptr<const FootholdMap> load_map(const TerrainCase& t, double cell_m) {
   terrain::SampleOptions o = t.sample;
   if (o.cell_m == 0.0) o.cell_m = cell_m;
+  o.foothold = foothold_options(robot_preset(t.robot));
   if (t.generator)
     return std::make_shared<FootholdMap>(
         terrain::Terrain::from_heights(terrain::generate_heights(*t.generator)).sample(o));

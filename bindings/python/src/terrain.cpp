@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include "bindings.hpp"
+#include "footfall/model/foothold_presets.hpp"
+#include "footfall/model/robot_model.hpp"
 #include "footfall/terrain/generators.hpp"
 #include "footfall/terrain/terrain.hpp"
 
@@ -54,15 +56,18 @@ void define_terrain(py::module_& m) {
       .def("info", &Terrain::info)
       .def(
           "sample",
-          [](const Terrain& t, double cell, double max_surface_z) {
+          [](const Terrain& t, double cell, double max_surface_z, const std::string& robot) {
             terrain::SampleOptions o;
             o.cell_m = cell;
+            o.foothold = foothold_options(robot_preset(robot));
             if (!std::isnan(max_surface_z)) o.max_surface_z_m = max_surface_z;
             py::gil_scoped_release release;
             return std::make_shared<FootholdMap>(t.sample(o));
           },
           py::arg("cell") = 0.0, py::arg("max_surface_z") = std::nan(""),
-          "Sample into a FootholdMap (cell 0: the octree's resolution).")
+          py::arg("robot") = "small",
+          "Sample into a FootholdMap (cell 0: the octree's resolution) with the foothold "
+          "thresholds of a robot preset ('small', 'medium' or 'large').")
       .def("__repr__", [](const Terrain& t) {
         return "Terrain(resolution " + std::to_string(t.resolution_m()) + " m)";
       });

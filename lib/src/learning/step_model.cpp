@@ -180,7 +180,7 @@ StepOutcome StepModel::step(const State& s, int a, Transition& out, StepPass pas
     const double z_before = target.z();
     if (!ground_at(target, out.next.ground[index(leg)])) return out.outcome;
     out.next.step_dz_m = target.z() - z_before;
-    if (std::abs(out.next.step_dz_m) > config_.robot.max_step_height_m) {
+    if (std::abs(out.next.step_dz_m) > config_.robot.max_step_height_m + kHeightTolerance_m) {
       out.masked_by = MaskReason::kStepTooHigh;
       return out.outcome;
     }

@@ -22,6 +22,12 @@ void check_positive(double value, const char* field) {
                 std::to_string(value));
 }
 
+void check_non_negative(double value, const char* field) {
+  if (!(value >= 0.0) || !std::isfinite(value))
+    throw Error(std::string("foothold options: ") + field +
+                " must be non-negative and finite, got " + std::to_string(value));
+}
+
 /// Squared Euclidean distance transform of one line (Felzenszwalb and
 /// Huttenlocher, "Distance Transforms of Sampled Functions", 2012): d[q] =
 /// min_p (q − p)² + f[p]. `v` and `z` are scratch of size n and n + 1.
@@ -73,7 +79,8 @@ std::vector<double> edge_distances_cells(const HeightGrid& g, double edge_height
       constexpr std::array<std::array<int, 2>, 4> kNbrs{{{1, 0}, {-1, 0}, {0, 1}, {0, -1}}};
       for (const auto& o : kNbrs) {
         const int a = i + o[0], b = j + o[1];
-        if (supported(a, b) && std::abs(g.at(a, b) - h) > edge_height_m) edge = true;
+        if (supported(a, b) && std::abs(g.at(a, b) - h) > edge_height_m + kHeightTolerance_m)
+          edge = true;
       }
       f[static_cast<std::size_t>(j + 1) * px + (i + 1)] = edge ? 0.0 : kInf;
     }
@@ -168,9 +175,11 @@ void FootholdOptions::validate() const {
   check_positive(max_roughness_m, "max_roughness_m");
   check_positive(edge_height_m, "edge_height_m");
   check_positive(edge_distance_cap_m, "edge_distance_cap_m");
-  if (!(min_edge_distance_m >= 0.0) || !std::isfinite(min_edge_distance_m))
-    throw Error("foothold options: min_edge_distance_m must be non-negative and finite, got " +
-                std::to_string(min_edge_distance_m));
+  check_non_negative(min_edge_distance_m, "min_edge_distance_m");
+  check_non_negative(sensor_noise_m, "sensor_noise_m");
+  check_non_negative(max_noise_estimate_m, "max_noise_estimate_m");
+  check_non_negative(height_resolution_m, "height_resolution_m");
+  check_non_negative(noise_allowance_sigmas, "noise_allowance_sigmas");
   if (max_bytes == 0) throw Error("foothold options: max_bytes must be positive");
 }
 
@@ -186,46 +195,113 @@ void check_foothold_budget(const GridGeometry& geo, const FootholdOptions& optio
                 std::to_string(options.max_bytes) + " bytes");
 }
 
+namespace {
+
+/// The noise σ the limits are judged against: the sensor's floor, or the
+/// median plane-fit residual of the supported cells (for pure noise the RMS
+/// residual of a 3-parameter fit over n points is σ·√((n − 3)/n)), capped.
+double judged_noise(const std::vector<FootholdCell>& cells, int window_radius,
+                    const FootholdOptions& o) {
+  if (!o.estimate_noise) return o.sensor_noise_m;
+  std::vector<float> residuals;
+  residuals.reserve(cells.size());
+  for (const FootholdCell& c : cells)
+    if (!std::isnan(c.height_m)) residuals.push_back(c.roughness_m);
+  if (residuals.empty()) return o.sensor_noise_m;
+  const auto mid = residuals.begin() + static_cast<std::ptrdiff_t>(residuals.size() / 2);
+  std::nth_element(residuals.begin(), mid, residuals.end());
+  const double n = (2.0 * window_radius + 1.0) * (2.0 * window_radius + 1.0);
+  const double estimate = *mid / std::sqrt((n - 3.0) / n);
+  return std::max(o.sensor_noise_m, std::min(estimate, o.max_noise_estimate_m));
+}
+
+/// The limits after the noise and quantisation allowances (FootholdOptions).
+struct JudgedLimits {
+  double roughness_m;
+  double edge_height_m;
+};
+
+JudgedLimits judged_limits(const FootholdOptions& o, double noise_m) {
+  const double k = o.noise_allowance_sigmas;
+  const double quantisation_rms = o.height_resolution_m / std::sqrt(12.0);
+  return {std::sqrt(o.max_roughness_m * o.max_roughness_m + (k * noise_m) * (k * noise_m) +
+                    (k * quantisation_rms) * (k * quantisation_rms)),
+          std::max(o.edge_height_m, o.height_resolution_m) + k * std::sqrt(2.0) * noise_m};
+}
+
+/// Plane fits of every supported cell over windows of radius `r` cells.
+void fit_planes(const HeightGrid& heights, int r, std::vector<FootholdCell>& cells) {
+  const GridGeometry& geo = heights.geometry;
+  for (int j = 0; j < geo.ny; ++j) {
+    for (int i = 0; i < geo.nx; ++i) {
+      FootholdCell& c = cells[static_cast<std::size_t>(j) * geo.nx + i];
+      c.height_m = heights.at(i, j);
+      if (!std::isnan(c.height_m)) fit_plane(heights, i, j, r, c);
+    }
+  }
+}
+
+/// The smallest window radius, from `r_foot` up to 3 × it, whose plane fit
+/// has a slope standard error of at most kSlopeError under the noise σ and
+/// quantisation q: σ_eff / (cell · √Σx²), σ_eff² = σ² + q²/12, Σx² over a
+/// (2r + 1)² window = (2r + 1)² r (r + 1) / 3 cells².
+int fit_radius(int r_foot, double cell_m, double noise_m, double resolution_m) {
+  constexpr double kSlopeError = 0.1;  // rad
+  const double sigma = std::sqrt(noise_m * noise_m + resolution_m * resolution_m / 12.0);
+  int r = r_foot;
+  const auto slope_error = [&](int radius) {
+    const double w = 2.0 * radius + 1.0;
+    return sigma / (cell_m * std::sqrt(w * w * radius * (radius + 1.0) / 3.0));
+  };
+  while (r < 3 * r_foot && slope_error(r) > kSlopeError) ++r;
+  return r;
+}
+
+FootholdReason classify(const FootholdCell& c, const FootholdOptions& o, const JudgedLimits& l) {
+  if (c.slope_rad > o.max_slope_rad) return FootholdReason::kTooSteep;
+  if (c.roughness_m > l.roughness_m) return FootholdReason::kTooRough;
+  if (c.edge_distance_m < o.min_edge_distance_m) return FootholdReason::kNearEdge;
+  return FootholdReason::kValid;
+}
+
+}  // namespace
+
 FootholdMap FootholdMap::from_heights(const HeightGrid& heights, const FootholdOptions& options,
                                       std::string_view what) {
   options.validate();
   heights.validate(what);
   const GridGeometry& geo = heights.geometry;
   check_foothold_budget(geo, options, what);
-  const std::size_t n = geo.cell_count();
   FootholdMap map;
   map.geometry_ = geo;
   map.options_ = options;
   map.inv_cell_ = 1.0 / geo.cell_m;
   map.nx_d_ = geo.nx;
   map.ny_d_ = geo.ny;
-  map.cells_.resize(n);
-  const std::vector<double> edge = edge_distances_cells(heights, options.edge_height_m);
-  const int r = std::max(1, static_cast<int>(std::ceil(options.foot_radius_m / geo.cell_m - 1e-9)));
-  for (int j = 0; j < geo.ny; ++j) {
-    for (int i = 0; i < geo.nx; ++i) {
-      FootholdCell& c = map.cells_[static_cast<std::size_t>(j) * geo.nx + i];
-      c.height_m = heights.at(i, j);
-      if (std::isnan(c.height_m)) {
-        c.reason = FootholdReason::kNoSupport;
-        c.edge_distance_m = 0.0F;
-        continue;
-      }
-      fit_plane(heights, i, j, r, c);
-      const double d_cells = edge[static_cast<std::size_t>(j) * geo.nx + i];
-      // A site itself is on the edge; elsewhere the edge lies half a cell
-      // before the nearest site's centre.
-      const double d = d_cells == 0.0 ? 0.0 : (d_cells - 0.5) * geo.cell_m;
-      c.edge_distance_m = static_cast<float>(std::min(d, options.edge_distance_cap_m));
-      if (c.slope_rad > options.max_slope_rad)
-        c.reason = FootholdReason::kTooSteep;
-      else if (c.roughness_m > options.max_roughness_m)
-        c.reason = FootholdReason::kTooRough;
-      else if (c.edge_distance_m < options.min_edge_distance_m)
-        c.reason = FootholdReason::kNearEdge;
-      else
-        c.reason = FootholdReason::kValid;
+  map.cells_.resize(geo.cell_count());
+  // The fit window follows the foot, never smaller than 3 × 3 cells; a
+  // first pass at that size estimates the noise, and where noise and
+  // quantisation would make the window's slope unreliable it grows.
+  const int r_foot =
+      std::max(1, static_cast<int>(std::ceil(options.foot_radius_m / geo.cell_m - 1e-9)));
+  fit_planes(heights, r_foot, map.cells_);
+  map.noise_m_ = judged_noise(map.cells_, r_foot, options);
+  const int r = fit_radius(r_foot, geo.cell_m, map.noise_m_, options.height_resolution_m);
+  if (r != r_foot) fit_planes(heights, r, map.cells_);
+  const JudgedLimits limits = judged_limits(options, map.noise_m_);
+  const std::vector<double> edge = edge_distances_cells(heights, limits.edge_height_m);
+  for (std::size_t k = 0; k < map.cells_.size(); ++k) {
+    FootholdCell& c = map.cells_[k];
+    if (std::isnan(c.height_m)) {
+      c.reason = FootholdReason::kNoSupport;
+      c.edge_distance_m = 0.0F;
+      continue;
     }
+    // A site itself is on the edge; elsewhere the edge lies half a cell
+    // before the nearest site's centre.
+    const double d = edge[k] == 0.0 ? 0.0 : (edge[k] - 0.5) * geo.cell_m;
+    c.edge_distance_m = static_cast<float>(std::min(d, options.edge_distance_cap_m));
+    c.reason = classify(c, options, limits);
   }
   return map;
 }

@@ -10,7 +10,7 @@ namespace footfall {
 
 namespace {
 
-constexpr std::array<std::string_view, 2> kPresetNames{"small", "medium"};
+constexpr std::array<std::string_view, 3> kPresetNames{"small", "medium", "large"};
 
 void check_length(double value, std::string_view field) {
   if (!std::isfinite(value) || value <= 0.0)
@@ -43,6 +43,24 @@ RobotModel medium_preset() {
   return m;
 }
 
+/// `large`: the big research quadrupeds (hydraulic machines of HyQ's class
+/// and larger): 1.0 m × 0.5 m between hips and a 0.30 m step, as issue 9 of
+/// footfall's tracker asks. Legs scale with the body: 0.45 m + 0.45 m, a
+/// 0.70 m nominal height (the same 0.78 ratio to the leg length as medium's
+/// 0.45 / 0.6 ≈ 0.75), and a 6 cm action-grid cell.
+RobotModel large_preset() {
+  RobotModel m;
+  m.name = "large";
+  m.body_length_m = 1.00;
+  m.body_width_m = 0.50;
+  m.thigh_length_m = 0.45;
+  m.shank_length_m = 0.45;
+  m.nominal_height_m = 0.70;
+  m.max_step_height_m = 0.30;
+  m.grid_cell_m = 0.06;
+  return m;
+}
+
 }  // namespace
 
 Eigen::Vector2d RobotModel::hip_B(Leg leg) const {
@@ -70,7 +88,12 @@ void RobotModel::validate() const {
 RobotModel robot_preset(std::string_view name) {
   if (name == "small") return RobotModel{};
   if (name == "medium") return medium_preset();
-  throw Error("unknown robot preset '" + std::string(name) + "' (expected small or medium)");
+  if (name == "large") return large_preset();
+  std::string expected;
+  for (std::size_t k = 0; k < kPresetNames.size(); ++k)
+    expected += std::string(k == 0 ? "" : (k + 1 == kPresetNames.size() ? " or " : ", ")) +
+                std::string(kPresetNames[k]);
+  throw Error("unknown robot preset '" + std::string(name) + "' (expected " + expected + ")");
 }
 
 std::span<const std::string_view> robot_preset_names() { return kPresetNames; }

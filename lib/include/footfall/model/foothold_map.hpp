@@ -15,6 +15,11 @@
 
 namespace footfall {
 
+/// Heights are floats (and voxel maps round them): two heights that differ
+/// by a limit to within this are at the limit, not over it. A riser of
+/// exactly max_step_height_m may be climbed; one a millimetre higher may not [m].
+inline constexpr double kHeightTolerance_m = 1e-4;
+
 /// A regular x–y grid in the world frame: cell (i, j) covers
 /// [origin.x + i·cell, origin.x + (i+1)·cell) × [origin.y + j·cell, …) [m].
 struct GridGeometry {
@@ -73,14 +78,39 @@ struct FootholdCell {
 };
 static_assert(sizeof(FootholdCell) <= 32, "a foothold cell must stay within 32 bytes");
 
-/// How heights become footholds. Defaults suit the `small` robot.
+/// How heights become footholds. Defaults suit the `small` robot on exact
+/// heights; foothold_options(robot) gives each robot preset's values.
+///
+/// Real maps are noisy and quantised, so two limits are judged against the
+/// data's own noise σ (the larger of sensor_noise_m and, with
+/// estimate_noise, the noise estimated from the map) and its vertical
+/// resolution q: a window is too rough when its plane-fit residual exceeds
+/// √(max_roughness² + (k·σ)² + (k·q/√12)²), and a jump between neighbours is
+/// an edge when it exceeds max(edge_height, q) + k·√2·σ, k =
+/// noise_allowance_sigmas. The plane-fit window is the foot's, grown (up to
+/// three times) until noise and quantisation leave its slope within 0.1 rad.
+/// On exact heights (σ = q = 0) these are the plain limits and the foot's window.
 struct FootholdOptions {
-  double foot_radius_m{0.02};        ///< plane-fit window radius
-  double max_slope_rad{0.6};         ///< ≈ 34°
-  double max_roughness_m{0.01};      ///< RMS residual
-  double edge_height_m{0.03};        ///< a height jump above this between neighbours is an edge
-  double min_edge_distance_m{0.02};  ///< footholds closer to an edge are invalid
+  double foot_radius_m{0.02};    ///< plane-fit window radius (at least one cell each way: 3 × 3)
+  double max_slope_rad{0.6};     ///< ≈ 34°
+  double max_roughness_m{0.01};  ///< RMS plane-fit residual the foot tolerates on exact heights
+  /// A height jump between neighbouring cells above this is an edge: a jump
+  /// that matters for this foot (its presets: 1.5 foot radii or a quarter of
+  /// the robot's step height, whichever is larger) [m].
+  double edge_height_m{0.03};
+  double min_edge_distance_m{0.02};  ///< footholds closer to an edge are invalid (a foot radius)
   double edge_distance_cap_m{0.25};  ///< distances are stored up to this
+  /// RMS noise of the heights (the sensor's), a floor under the estimate [m].
+  double sensor_noise_m{0.0};
+  /// Estimate the noise from the map: the median plane-fit residual over
+  /// supported cells, corrected for the fit's degrees of freedom, capped at
+  /// max_noise_estimate_m (a rough field must not raise its own limit).
+  bool estimate_noise{true};
+  double max_noise_estimate_m{0.01};
+  /// Vertical quantisation of the heights: a voxel map's resolution; 0 =
+  /// exact. Terrain::sample sets it to the octree's resolution [m].
+  double height_resolution_m{0.0};
+  double noise_allowance_sigmas{2.0};           ///< k above: noise-only windows pass at k σ
   std::size_t max_bytes{std::size_t{1} << 30};  ///< refuse bigger maps before allocating
 
   /// @throws Error naming the field that is not positive and finite.
@@ -124,6 +154,8 @@ class FootholdMap {
   double valid_fraction() const;
   /// Lowest and highest supported height [m] (NaN, NaN when nothing is supported).
   Eigen::Vector2d height_range() const;
+  /// The height noise σ the limits were judged against (see FootholdOptions) [m].
+  double noise_m() const { return noise_m_; }
   /// Bytes held by the cells.
   std::size_t bytes() const { return cells_.size() * sizeof(FootholdCell); }
 
@@ -131,6 +163,7 @@ class FootholdMap {
   GridGeometry geometry_{};
   FootholdOptions options_{};
   double inv_cell_{0.0}, nx_d_{0.0}, ny_d_{0.0};
+  double noise_m_{0.0};
   std::vector<FootholdCell> cells_;
 };
 

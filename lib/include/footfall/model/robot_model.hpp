@@ -42,7 +42,7 @@ struct RobotModel {
   void validate() const;
 };
 
-/// A preset by name: "small" or "medium". @throws Error for an unknown name.
+/// A preset by name: "small", "medium" or "large". @throws Error for an unknown name.
 RobotModel robot_preset(std::string_view name);
 /// The preset names, for help texts.
 std::span<const std::string_view> robot_preset_names();
