@@ -5,6 +5,8 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_library(footfall_terrain SHARED
   src/generators.cpp
+  src/hard_heights.cpp
+  src/kind_heights.cpp
   src/heightmap.cpp
   src/terrain.cpp
 )

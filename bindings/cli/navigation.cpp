@@ -62,7 +62,7 @@ std::string default_weights_path() { return data_file("weights/navigation.json")
 
 WeightsFile train_navigation(const NavigationOptions& o, bool quiet) {
   const std::vector<double> stages{0.0, 0.3, 0.6};  // the curriculum: easy to hard
-  const auto kinds = terrain::terrain_kind_names();
+  const auto kinds = terrain::curriculum_kind_names();
   TrainOptions t = terrain_training();
   t.trajectories = o.trajectories_per_terrain;
   t.step_cap = o.step_cap;
@@ -114,7 +114,7 @@ int compare_scorers(const CompareOptions& o, bool quiet, const std::string& json
   };
   std::vector<Case> cases;
   Rng rng(o.seed);
-  for (std::string_view name : terrain::terrain_kind_names())
+  for (std::string_view name : terrain::curriculum_kind_names())
     for (double d : o.difficulties) {
       Case c{terrain::terrain_kind_from_string(name), d, nullptr, {}};
       for (int k = 0; k < o.pairs; ++k) c.pairs.push_back(draw_pair(rng));

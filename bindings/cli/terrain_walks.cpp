@@ -114,7 +114,7 @@ TrainOptions terrain_training() {
 int run_terrain_walks(const TerrainWalkOptions& o, bool quiet, const std::string& json_path) {
   FOOTFALL_CHECK(o.seeds > 0 && o.threads > 0 && !o.difficulties.empty(), o.seeds, o.threads);
   std::vector<Case> cases;
-  for (std::string_view name : terrain::terrain_kind_names())
+  for (std::string_view name : terrain::curriculum_kind_names())
     for (double d : o.difficulties)
       for (int k = 0; k < o.seeds; ++k)
         cases.push_back({terrain::terrain_kind_from_string(name), d, o.first_seed + k});

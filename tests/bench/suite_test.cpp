@@ -71,7 +71,7 @@ TEST(Suite, TheShippedSuitesLoad) {
   const Suite d = load_suite(kSuites + "/default.json");
   std::set<std::string> kinds;
   for (const TerrainCase& t : d.terrains) kinds.insert(t.kind);
-  for (auto k : terrain::terrain_kind_names()) EXPECT_TRUE(kinds.count(std::string(k))) << k;
+  for (auto k : terrain::curriculum_kind_names()) EXPECT_TRUE(kinds.count(std::string(k))) << k;
   EXPECT_TRUE(kinds.count("scan"));
   EXPECT_TRUE(kinds.count("ihmc"));
   ASSERT_TRUE(d.compare.has_value());

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <string>
 #include <tuple>
+#include <vector>
 
 #include "footfall/learning/step_model.hpp"
 #include "footfall/terrain/terrain.hpp"
@@ -97,6 +99,11 @@ TEST_P(GeneratorContract, HarderIsNeverEasier) {
   EXPECT_GE(q.noise_m, p.noise_m);
   EXPECT_GE(q.gap_m, p.gap_m);
   EXPECT_LE(q.stone_m, p.stone_m);
+  EXPECT_LE(q.tread_m, p.tread_m);
+  EXPECT_LE(q.platform_m, p.platform_m);
+  EXPECT_GE(q.tilt_rad, p.tilt_rad);
+  EXPECT_GE(q.layers, p.layers);
+  EXPECT_LE(q.corridor_m, p.corridor_m);
 }
 
 std::string param_name(const ::testing::TestParamInfo<std::tuple<TerrainKind, double>>& info) {
@@ -110,7 +117,10 @@ INSTANTIATE_TEST_SUITE_P(
                                          TerrainKind::kRough, TerrainKind::kStairsUp,
                                          TerrainKind::kStairsDown, TerrainKind::kSteppingStones,
                                          TerrainKind::kGaps, TerrainKind::kBlocks,
-                                         TerrainKind::kPyramid),
+                                         TerrainKind::kPyramid, TerrainKind::kRisers,
+                                         TerrainKind::kPlatforms, TerrainKind::kCinderBlocks,
+                                         TerrainKind::kCorridor, TerrainKind::kWall,
+                                         TerrainKind::kWideGap),
                        ::testing::Values(0.0, 0.3, 1.0)),
     param_name);
 
@@ -179,7 +189,10 @@ TEST(Generators, SteppingStonesStandOverAVoid) {
 
 TEST(Generators, KindsAreSelectedByName) {
   EXPECT_EQ(terrain_kind_from_string("pyramid"), TerrainKind::kPyramid);
-  EXPECT_EQ(terrain_kind_names().size(), 9u);
+  EXPECT_EQ(terrain_kind_from_string("wide_gap"), TerrainKind::kWideGap);
+  EXPECT_EQ(terrain_kind_names().size(), 15u);
+  ASSERT_EQ(curriculum_kind_names().size(), 9u);
+  EXPECT_EQ(curriculum_kind_names().back(), "pyramid");
   for (std::string_view n : terrain_kind_names())
     EXPECT_EQ(to_string(terrain_kind_from_string(n)), n);
   expect_error([] { (void)terrain_kind_from_string("lava"); },
@@ -199,6 +212,207 @@ TEST(Generators, BadOptionsAreRefused) {
   o = {};
   o.width_m = std::nan("");
   expect_error([&] { (void)generate_heights(o); }, {"width_m"});
+}
+
+// ---------------------------------------------------------------------------
+// The hard kinds: exact sizes.
+
+/// Lengths of the runs of cells without support along row j, with whether
+/// each run ends before the row does.
+std::vector<int> nan_runs(const HeightGrid& g, int j) {
+  std::vector<int> runs;
+  int n = 0;
+  for (int i = 0; i < g.geometry.nx; ++i) {
+    if (std::isnan(g.at(i, j))) {
+      ++n;
+    } else if (n > 0) {
+      runs.push_back(n);
+      n = 0;
+    }
+  }
+  return runs;
+}
+
+TEST(HardGenerators, RisersHaveExactlyTheAskedRise) {
+  GeneratorOptions o;
+  o.kind = TerrainKind::kRisers;
+  o.difficulty = 0.5;
+  o.step_height_m = 0.2;
+  const HeightGrid g = generate_heights(o);
+  int up = 0, down = 0;
+  for (int j : {0, 50, 99})
+    for (int i = 1; i < g.geometry.nx; ++i) {
+      const double dz = g.at(i, j) - g.at(i - 1, j);
+      if (dz == 0.0) continue;
+      EXPECT_NEAR(std::abs(dz), 0.2, 1e-6) << "at column " << i;
+      (dz > 0.0 ? up : down) += 1;
+    }
+  EXPECT_GT(up, 3);
+  EXPECT_EQ(up, down);  // back down to the end pad
+  EXPECT_EQ(g.at(g.geometry.nx - 1, 50), 0.0F);
+  // Without the override the rise comes from the difficulty.
+  o.step_height_m = 0.0;
+  EXPECT_NEAR(kind_parameters(o).step_height_m, 0.06, 1e-12);
+}
+
+TEST(HardGenerators, PlatformGapsHaveTheAskedWidthAndHeightChange) {
+  GeneratorOptions o;
+  o.kind = TerrainKind::kPlatforms;
+  o.difficulty = 0.5;
+  o.gap_m = 0.10;
+  o.step_height_m = 0.05;
+  const HeightGrid g = generate_heights(o);
+  const std::vector<int> runs = nan_runs(g, 50);
+  ASSERT_GE(runs.size(), 4u);
+  for (int n : runs) EXPECT_NEAR(n * o.cell_m, 0.10, o.cell_m + 1e-9);
+  // Across each gap the height changes by exactly ± the asked change.
+  float before = 0.0F;
+  bool in_gap = false;
+  int changes = 0;
+  for (int i = 0; i < g.geometry.nx; ++i) {
+    const float h = g.at(i, 50);
+    if (std::isnan(h)) {
+      in_gap = true;
+      continue;
+    }
+    if (in_gap) {
+      EXPECT_NEAR(std::abs(h - before), 0.05, 1e-6) << "at column " << i;
+      ++changes;
+    } else {
+      EXPECT_EQ(h, before) << "a platform is flat, at column " << i;
+    }
+    before = h;
+    in_gap = false;
+  }
+  EXPECT_EQ(changes, static_cast<int>(runs.size()));
+}
+
+TEST(HardGenerators, CinderBlocksTiltAtMostFifteenDegreesInLayers) {
+  GeneratorOptions o;
+  o.kind = TerrainKind::kCinderBlocks;
+  o.difficulty = 1.0;
+  const KindParameters p = kind_parameters(o);
+  EXPECT_EQ(p.layers, 3);
+  EXPECT_NEAR(p.tilt_rad, 15.0 * std::numbers::pi / 180.0, 1e-12);
+  const FootholdMap map = FootholdMap::from_heights(generate_heights(o));
+  double steepest = 0.0;
+  int blocks = 0;
+  for (double x = o.start_pad_m + 0.5 * p.block_m; x < 5.5 - 0.5 * p.block_m; x += p.block_m)
+    for (double y = -1.0 + 0.5 * p.block_m; y < 1.0; y += p.block_m) {
+      const FootholdCell* c = map.at(x, y);
+      ASSERT_NE(c, nullptr);
+      EXPECT_LE(c->slope_rad, p.tilt_rad + 1e-3) << x << "," << y;
+      steepest = std::max<double>(steepest, c->slope_rad);
+      // The centre of a block lies on its layer, a multiple of 0.15 m (the
+      // cell's centre is up to a cell from the block's: tilt × 0.015 m off).
+      const double layers = c->height_m / 0.15;
+      EXPECT_NEAR(c->height_m, 0.15 * std::round(layers), 0.005) << x << "," << y;
+      EXPECT_GE(std::round(layers), 1.0);
+      EXPECT_LE(std::round(layers), 3.0);
+      ++blocks;
+    }
+  EXPECT_GT(blocks, 50);
+  EXPECT_GT(steepest, 10.0 * std::numbers::pi / 180.0);
+}
+
+TEST(HardGenerators, TheCorridorIsAsWideAsAsked) {
+  GeneratorOptions o;
+  o.kind = TerrainKind::kCorridor;
+  o.corridor_width_m = 0.25;  // the walls' faces between cell centres
+  const HeightGrid g = generate_heights(o);
+  for (int i : {45, 150, 270}) {  // inside the feature: x = 0.91, 3.01, 5.41
+    int free = 0, wall = 0;
+    for (int j = 0; j < g.geometry.ny; ++j) {
+      const float h = g.at(i, j);
+      if (h == 0.0F) ++free;
+      if (h == static_cast<float>(kCorridorWallHeight_m)) ++wall;
+    }
+    EXPECT_NEAR(free * o.cell_m, 0.25, o.cell_m + 1e-9) << "column " << i;
+    EXPECT_NEAR(wall * o.cell_m, 0.2, o.cell_m + 1e-9) << "two 0.1 m walls";
+  }
+  EXPECT_TRUE(std::isnan(g.at(150, 0)));  // no way around the walls
+  EXPECT_EQ(g.at(10, 0), 0.0F);           // the start pad is open
+}
+
+TEST(HardGenerators, TheWallAndTheWideGapSpanTheWholeWidth) {
+  GeneratorOptions o;
+  o.kind = TerrainKind::kWall;
+  o.step_height_m = 0.16;
+  const HeightGrid wall = generate_heights(o);
+  o = {};
+  o.kind = TerrainKind::kWideGap;
+  o.gap_m = 0.48;
+  const HeightGrid gap = generate_heights(o);
+  for (int j = 0; j < wall.geometry.ny; ++j) {
+    int risers = 0;
+    for (int i = 1; i < wall.geometry.nx; ++i) {
+      const double dz = wall.at(i, j) - wall.at(i - 1, j);
+      if (dz != 0.0) {
+        EXPECT_NEAR(dz, 0.16, 1e-6);
+        ++risers;
+      }
+    }
+    EXPECT_EQ(risers, 1) << "row " << j;
+    const std::vector<int> runs = nan_runs(gap, j);
+    ASSERT_EQ(runs.size(), 1u) << "row " << j;
+    EXPECT_NEAR(runs[0] * o.cell_m, 0.48, o.cell_m + 1e-9);
+  }
+}
+
+TEST(HardGenerators, TheSameSeedGivesTheSameTerrainAndAnotherSeedAnother) {
+  for (TerrainKind kind : {TerrainKind::kPlatforms, TerrainKind::kCinderBlocks}) {
+    GeneratorOptions o;
+    o.kind = kind;
+    o.difficulty = 0.6;
+    o.seed = 3;
+    const HeightGrid a = generate_heights(o), b = generate_heights(o);
+    o.seed = 4;
+    const HeightGrid c = generate_heights(o);
+    EXPECT_EQ(0,
+              std::memcmp(a.height_m.data(), b.height_m.data(), a.height_m.size() * sizeof(float)));
+    EXPECT_NE(0,
+              std::memcmp(a.height_m.data(), c.height_m.data(), a.height_m.size() * sizeof(float)))
+        << to_string(kind);
+  }
+}
+
+TEST(HardGenerators, AFortyMetreFlatWalkFitsAtTheMediumCell) {
+  GeneratorOptions o;
+  o.length_m = 40.0;
+  const HeightGrid g = generate_heights(o);
+  EXPECT_EQ(g.geometry.nx, 2000);
+  SampleOptions s;
+  s.cell_m = 0.04;
+  const FootholdMap map = Terrain::from_heights(g).sample(s);
+  ASSERT_NE(map.at(39.5, 0.0), nullptr);
+  EXPECT_TRUE(map.at(39.5, 0.0)->valid());
+}
+
+TEST(HardGenerators, BadOverridesAreRefusedByName) {
+  GeneratorOptions o;
+  o.kind = TerrainKind::kRisers;
+  o.step_height_m = -0.1;
+  expect_error([&] { (void)generate_heights(o); }, {"step_height_m", "[0, 1"});
+  o.step_height_m = std::nan("");
+  expect_error([&] { (void)generate_heights(o); }, {"step_height_m"});
+  o = {};
+  o.kind = TerrainKind::kSlope;
+  o.step_height_m = 0.1;
+  expect_error([&] { (void)generate_heights(o); }, {"step_height_m", "does not apply", "slope"});
+  o = {};
+  o.kind = TerrainKind::kWideGap;
+  o.gap_m = 5.0;  // the feature is 4.7 m long
+  expect_error([&] { (void)generate_heights(o); }, {"gap_m"});
+  o = {};
+  o.kind = TerrainKind::kCorridor;
+  o.corridor_width_m = 2.0;
+  expect_error([&] { (void)generate_heights(o); }, {"corridor_width_m"});
+  o = {};
+  o.end_pad_m = -1.0;
+  expect_error([&] { (void)generate_heights(o); }, {"end_pad_m"});
+  o = {};
+  o.end_pad_m = 5.5;
+  expect_error([&] { (void)generate_heights(o); }, {"no room"});
 }
 
 }  // namespace

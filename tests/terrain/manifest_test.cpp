@@ -48,8 +48,8 @@ TEST(Manifest, EveryEntryLoadsAndNamesItsSource) {
     }
   }
   // Every generated kind at three difficulties.
-  EXPECT_EQ(generated_kinds.size(), terrain_kind_names().size());
-  EXPECT_EQ(names.size(), terrain_kind_names().size() * 3 + 3 + 11);
+  EXPECT_EQ(generated_kinds.size(), curriculum_kind_names().size());
+  EXPECT_EQ(names.size(), curriculum_kind_names().size() * 3 + 3 + 11);
 }
 
 TEST(Manifest, SmallRobotStartsAreStandable) {

@@ -346,7 +346,7 @@ Suite parse_suite(const std::string& text, const std::string& base_dir, const st
       const json& g = e.at("generate");
       std::vector<std::string> kinds;
       if (g.contains("kinds") && g.at("kinds") == "all") {
-        for (auto k : terrain::terrain_kind_names()) kinds.emplace_back(k);
+        for (auto k : terrain::curriculum_kind_names()) kinds.emplace_back(k);
       } else if (g.contains("kinds") && g.at("kinds").is_array()) {
         for (std::size_t k = 0; k < g.at("kinds").size(); ++k)
           kinds.push_back(

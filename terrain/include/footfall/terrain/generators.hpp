@@ -9,6 +9,11 @@
 ///
 /// Every terrain runs along +x: a flat start pad, then the feature, then a
 /// flat end pad. The robot starts on the pad facing +x.
+///
+/// The hard kinds (risers onwards) take exact sizes in metres from the
+/// options (`step_height_m`, `gap_m`, `corridor_width_m`), so that a suite can
+/// set them from a robot's limits; `wall` and `wide_gap` are meant to be
+/// infeasible (see docs/terrain.md).
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -29,11 +34,21 @@ enum class TerrainKind : std::uint8_t {
   kGaps,            ///< "gaps": crosswise gaps with no support
   kBlocks,          ///< "blocks": random rectangular blocks on flat ground
   kPyramid,         ///< "pyramid": concentric steps up to a top, then down
+  kRisers,          ///< "risers": long treads up, then down, with an exact rise
+  kPlatforms,       ///< "platforms": flat platforms between gaps, with height changes
+  kCinderBlocks,    ///< "cinder_blocks": tilted blocks stacked in layers
+  kCorridor,        ///< "corridor": flat ground between 1 m walls
+  kWall,            ///< "wall": one riser across the whole width
+  kWideGap,         ///< "wide_gap": one gap across the whole width
 };
 std::string_view to_string(TerrainKind kind);
 /// @throws Error naming the unknown kind and the known ones.
 TerrainKind terrain_kind_from_string(std::string_view name);
+/// Every kind's name.
 std::span<const std::string_view> terrain_kind_names();
+/// The nine curriculum kinds (flat … pyramid): what a suite's `"kinds": "all"`,
+/// navigation training and the terrain walks cover. The hard kinds are named.
+std::span<const std::string_view> curriculum_kind_names();
 
 /// What to generate.
 struct GeneratorOptions {
@@ -45,6 +60,12 @@ struct GeneratorOptions {
   double cell_m{0.02};      ///< grid cell and octree resolution
   double start_pad_m{0.8};  ///< flat ground before the feature starts
   double scale{1.0};        ///< multiplies every feature length and height
+  double end_pad_m{0.0};    ///< flat ground after the feature; 0: 0.5 m × scale
+  /// Overrides, in metres, not scaled; 0 takes the value from difficulty and scale.
+  double step_height_m{0.0};     ///< risers, wall: rise; platforms: height change;
+                                 ///< cinder_blocks: layer height
+  double gap_m{0.0};             ///< platforms, wide_gap: gap width along x
+  double corridor_width_m{0.0};  ///< corridor: free width between the walls
 
   /// @throws Error naming the field that is out of range.
   void validate() const;
@@ -58,8 +79,18 @@ struct KindParameters {
   double noise_m{0.0};        ///< rough: peak-to-peak noise amplitude
   double gap_m{0.0};          ///< gaps, stepping stones: gap width
   double stone_m{0.0};        ///< stepping stones: stone side
+  double platform_m{0.0};     ///< platforms: platform length along x
+  double block_m{0.0};        ///< cinder blocks: block side
+  double tilt_rad{0.0};       ///< cinder blocks: largest tilt of a block
+  int layers{0};              ///< cinder blocks: most layers stacked
+  double corridor_m{0.0};     ///< corridor: free width
 };
 KindParameters kind_parameters(TerrainKind kind, double difficulty, double scale = 1.0);
+/// The same with the options' overrides (step_height_m, gap_m, corridor_width_m) applied.
+KindParameters kind_parameters(const GeneratorOptions& options);
+
+/// Height of the corridor's walls [m], whatever the scale: above any preset's step.
+inline constexpr double kCorridorWallHeight_m = 1.0;
 
 /// The terrain's heights (NaN where there is no support); origin (0, −width/2).
 /// @throws Error for invalid options.
