@@ -73,9 +73,10 @@ HeightFunction cinder_block_heights(const KindParameters& p, const FeatureSpan& 
 }
 
 HeightFunction corridor_heights(const KindParameters& p, const FeatureSpan& f) {
-  // Along the feature: free ground |y| < w/2, walls 0.1 m × scale thick, and
-  // no support beyond them, so the only way is through.
-  const double half = 0.5 * p.corridor_m, wall = 0.1 * f.scale;
+  // Along the feature: free ground |y| < w/2, walls 0.04 m × scale thick (two
+  // cells, both next to a drop: no foothold on top) and no support beyond
+  // them, so the only way is through.
+  const double half = 0.5 * p.corridor_m, wall = 0.04 * f.scale;
   return [f, half, wall](double x, double y) {
     if (!f.inside(x) || std::abs(y) < half) return 0.0;
     return std::abs(y) < half + wall ? kCorridorWallHeight_m : kNoSupport;

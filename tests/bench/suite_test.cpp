@@ -9,6 +9,7 @@
 
 #include "footfall/bench/outputs.hpp"
 #include "footfall/bench/stats.hpp"
+#include "footfall/model/robot_model.hpp"
 #include "test_support.hpp"
 
 namespace footfall::bench {
@@ -192,6 +193,149 @@ TEST(Suite, BadManifestsNameTheFieldAndTheProblem) {
                {"terrains[0].generate.length"});
 }
 
+/// A suite of one `generate` entry with the given fields, for the hand scorer.
+std::string one_generated(const std::string& generate, const std::string& entry = "") {
+  return R"({"format": "footfall.suite", "version": 1, "name": "g", "scorers": ["hand"],
+    "terrains": [{"generate": {)" +
+         generate + "}, " + entry + R"("pairs": [{"start": [0.4, 0, 0], "goal": [5.6, 0]}]}]})";
+}
+
+TEST(Suite, GeneratorSizesComeInMetresOrFromTheRobot) {
+  // Relative sizes are multiples of the entry's robot: medium steps up 0.20 m,
+  // reaches 12 cells × 0.04 m with nav144 and is 0.40 m wide between hips.
+  const Suite s = parse_suite(
+      one_generated(R"("kind": "risers", "difficulty": 1, "step_height_x_max_step": 0.95,
+                       "scale": 2, "length": 8, "end_pad": 1.2, "start_pad": 0.9)",
+                    R"("robot": "medium", "prefix": "medium", )"),
+      "", "s");
+  ASSERT_EQ(s.terrains.size(), 1U);
+  EXPECT_EQ(s.terrains[0].name, "medium_risers_d10");
+  EXPECT_EQ(s.terrains[0].robot, "medium");
+  EXPECT_TRUE(s.terrains[0].feasible);
+  const terrain::GeneratorOptions& o = *s.terrains[0].generator;
+  EXPECT_DOUBLE_EQ(o.step_height_m, 0.95 * 0.20);
+  EXPECT_DOUBLE_EQ(o.scale, 2.0);
+  EXPECT_DOUBLE_EQ(o.end_pad_m, 1.2);
+  EXPECT_DOUBLE_EQ(o.start_pad_m, 0.9);
+  const Suite g =
+      parse_suite(one_generated(R"("kind": "platforms", "difficulty": 1, "gap_x_step_reach": 0.8)",
+                                R"("robot": "medium", )"),
+                  "", "s");
+  EXPECT_NEAR(g.terrains[0].generator->gap_m, 0.8 * 12 * 0.04, 1e-12);
+  const Suite c = parse_suite(
+      one_generated(R"("kind": "corridor", "difficulty": 1, "corridor_width_x_body_width": 1.3)"),
+      "", "s");
+  EXPECT_NEAR(c.terrains[0].generator->corridor_width_m, 1.3 * 0.20, 1e-12);
+  const Suite m =
+      parse_suite(one_generated(R"("kind": "wall", "difficulty": 1, "step_height": 0.16)",
+                                R"("feasible": false, )"),
+                  "", "s");
+  EXPECT_DOUBLE_EQ(m.terrains[0].generator->step_height_m, 0.16);
+  EXPECT_FALSE(m.terrains[0].feasible);
+}
+
+TEST(Suite, BadGeneratorSizesAndFeasibilityNameTheField) {
+  expect_error(
+      [] {
+        parse_suite(one_generated(R"("kind": "risers", "difficulty": 1, "step_height": 2)"), "",
+                    "s");
+      },
+      {"terrains[0].generate.step_height", "[0"});
+  expect_error(
+      [] {
+        parse_suite(one_generated(R"("kind": "risers", "difficulty": 1, "step_height": 0.1,
+                                     "step_height_x_max_step": 1)"),
+                    "", "s");
+      },
+      {"terrains[0].generate.step_height_x_max_step", "not both"});
+  expect_error(
+      [] {
+        parse_suite(one_generated(R"("kind": "slope", "difficulty": 1, "gap": 0.1)"), "", "s");
+      },
+      {"terrains[0].generate", "gap_m", "does not apply", "slope"});
+  expect_error(
+      [] {
+        parse_suite(one_generated(R"("kind": "flat", "difficulty": 1, "lenght": 40)"), "", "s");
+      },
+      {"terrains[0].generate.lenght", "unknown generator option"});
+  expect_error(
+      [] { parse_suite(one_generated(R"("kind": "flat", "difficulty": 1, "scale": 0)"), "", "s"); },
+      {"terrains[0].generate.scale"});
+  expect_error(
+      [] {
+        parse_suite(one_generated(R"("kind": "flat", "difficulty": 1)", R"("feasible": "no", )"),
+                    "", "s");
+      },
+      {"terrains[0].feasible", "true or false"});
+  expect_error(
+      [] {
+        parse_suite(one_generated(R"("kind": "wall", "difficulty": 1, "step_height_x_max_step": 2)",
+                                  R"("robot": "huge", )"),
+                    "", "s");
+      },
+      {"terrains[0].robot", "huge"});
+}
+
+TEST(Suite, TheHardSuiteMarksItsInfeasibleTerrains) {
+  const Suite h = load_suite(kSuites + "/hard.json");
+  std::size_t refused = 0, all = 0;
+  std::set<std::string> kinds;
+  for (const TerrainCase& t : h.terrains) {
+    kinds.insert(t.kind);
+    all += t.pairs.size();
+    if (!t.feasible) {
+      refused += t.pairs.size();
+      EXPECT_TRUE(t.kind == "wall" || t.kind == "wide_gap") << t.name;
+    }
+  }
+  for (const char* k : {"risers", "stepping_stones", "platforms", "cinder_blocks", "flat",
+                        "corridor", "ihmc", "wall", "wide_gap"})
+    EXPECT_TRUE(kinds.count(k)) << k;
+  EXPECT_GE(10 * refused, all / 2) << "about a tenth of the pairs must be refused";
+  EXPECT_LE(10 * refused, 2 * all);
+}
+
+/// The largest height change between neighbouring cells with support along
+/// the rows near y = 0, gaps skipped, of the terrain as the planner samples it.
+double largest_sampled_change_m(const TerrainCase& t, double cell_m) {
+  terrain::SampleOptions o;
+  o.cell_m = cell_m;
+  const HeightGrid g =
+      terrain::Terrain::from_heights(terrain::generate_heights(*t.generator)).heights(o);
+  double largest = 0.0;
+  for (int j = g.geometry.ny / 2 - 3; j <= g.geometry.ny / 2 + 3; ++j) {
+    double before = std::nan("");
+    for (int i = 0; i < g.geometry.nx; ++i) {
+      const double h = g.at(i, j);
+      if (std::isnan(h)) continue;
+      if (!std::isnan(before)) largest = std::max(largest, std::abs(h - before));
+      before = h;
+    }
+  }
+  return largest;
+}
+
+TEST(Suite, TheHardSuitesRisesAreWithinTheStepLimitAsSampled) {
+  // The octree rounds heights to its resolution and heights are floats: what
+  // the planner sees must stay within the limit on a feasible terrain (and
+  // pass it on a wall), or the suite's labels would be wrong.
+  const Suite h = load_suite(kSuites + "/hard.json");
+  int checked = 0;
+  for (const TerrainCase& t : h.terrains) {
+    if (!t.generator || (t.kind != "risers" && t.kind != "platforms" && t.kind != "wall")) continue;
+    const RobotModel robot = robot_preset(t.robot);
+    const double largest = largest_sampled_change_m(t, robot.grid_cell_m);
+    if (t.feasible) {
+      EXPECT_LE(largest, robot.max_step_height_m) << t.name;
+      EXPECT_GE(largest, 0.85 * robot.max_step_height_m) << t.name;
+    } else {
+      EXPECT_GE(largest, 1.9 * robot.max_step_height_m) << t.name;
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 8);
+}
+
 TEST(Suite, LookaheadAndMapSizeAreRead) {
   const Suite s = parse_suite(
       R"({"format": "footfall.suite", "version": 1, "name": "t", "lookahead_steps": 0,
@@ -314,6 +458,7 @@ TEST(Bench, RunsCsvRoundTripsAndMalformedFilesAreRefused) {
   const Suite s = parse_suite(tiny_suite(), "", "tiny");
   const std::string csv = runs_csv(run_suite(s, {.threads = 2}).rows);
   EXPECT_EQ(runs_csv(parse_runs_csv(csv, "runs.csv")), csv);
+  EXPECT_NE(csv.find(",small,1,"), std::string::npos) << "the feasible column";
   std::string header = csv.substr(0, csv.find('\n'));
   std::string expected;
   for (auto c : csv_columns()) {
@@ -329,6 +474,25 @@ TEST(Bench, RunsCsvRoundTripsAndMalformedFilesAreRefused) {
   const std::string bad_status =
       header + "\n" + row.replace(row.find(",success,"), 9, ",flying,") + "\n";
   expect_error([&] { parse_runs_csv(bad_status, "r.csv"); }, {"plan status", "flying"});
+  std::string bad_feasible = csv.substr(csv.find('\n') + 1);
+  bad_feasible =
+      header + "\n" + bad_feasible.replace(bad_feasible.find(",small,1,"), 9, ",small,x,");
+  expect_error([&] { parse_runs_csv(bad_feasible, "r.csv"); }, {"line 2", "feasible"});
+}
+
+TEST(Bench, RunsOnInfeasibleTerrainAreCountedAsRefused) {
+  const Suite s =
+      parse_suite(one_generated(R"("kind": "wall", "difficulty": 1, "step_height_x_max_step": 2)",
+                                R"("feasible": false, )"),
+                  "", "s");
+  const BenchResult r = run_suite(s, {.threads = 2, .pictures = false});
+  ASSERT_EQ(r.rows.size(), 1U);
+  EXPECT_FALSE(r.rows[0].feasible);
+  EXPECT_NE(r.rows[0].status, planners::PlanStatus::kSuccess);
+  const std::string md = summary_markdown(SuiteInfo::of(s), r.rows, {}, r.seconds, 2);
+  EXPECT_NE(md.find("## Infeasible by construction: refused"), std::string::npos);
+  EXPECT_NE(md.find("| wall | hand | 1/1 | 0 |"), std::string::npos) << md;
+  EXPECT_NE(runs_csv(r.rows).find(",small,0,"), std::string::npos);
 }
 
 TEST(Bench, SummaryHasTheTablesAndTheOmplLogItsPlanners) {

@@ -328,10 +328,16 @@ TEST(HardGenerators, TheCorridorIsAsWideAsAsked) {
       if (h == static_cast<float>(kCorridorWallHeight_m)) ++wall;
     }
     EXPECT_NEAR(free * o.cell_m, 0.25, o.cell_m + 1e-9) << "column " << i;
-    EXPECT_NEAR(wall * o.cell_m, 0.2, o.cell_m + 1e-9) << "two 0.1 m walls";
+    EXPECT_NEAR(wall * o.cell_m, 0.08, o.cell_m + 1e-9) << "two 0.04 m walls";
   }
   EXPECT_TRUE(std::isnan(g.at(150, 0)));  // no way around the walls
   EXPECT_EQ(g.at(10, 0), 0.0F);           // the start pad is open
+  // The walls' tops are no foothold.
+  const FootholdMap map = FootholdMap::from_heights(g);
+  for (double y = 0.125; y < 0.165; y += 0.01) {
+    EXPECT_FALSE(map.at(3.0, y)->valid()) << y;
+    EXPECT_FALSE(map.at(3.0, -y)->valid()) << -y;
+  }
 }
 
 TEST(HardGenerators, TheWallAndTheWideGapSpanTheWholeWidth) {

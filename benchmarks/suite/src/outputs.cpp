@@ -34,31 +34,14 @@ using nlohmann::json;
 using planners::FailureCause;
 using planners::PlanStatus;
 
-constexpr std::array<std::string_view, 25> kColumns{"run_id",
-                                                    "suite",
-                                                    "terrain",
-                                                    "kind",
-                                                    "difficulty",
-                                                    "robot",
-                                                    "pair",
-                                                    "start_x",
-                                                    "start_y",
-                                                    "start_yaw",
-                                                    "goal_x",
-                                                    "goal_y",
-                                                    "scorer",
-                                                    "com_rule",
-                                                    "seed",
-                                                    "status",
-                                                    "cause",
-                                                    "steps",
-                                                    "distance_to_goal_m",
-                                                    "body_path_m",
-                                                    "walked_m",
-                                                    "min_margin_m",
-                                                    "mean_margin_m",
-                                                    "time_total_s",
-                                                    "time_per_step_ms"};
+constexpr std::array<std::string_view, 26> kColumns{
+    "run_id",       "suite",           "terrain",      "kind",
+    "difficulty",   "robot",           "feasible",     "pair",
+    "start_x",      "start_y",         "start_yaw",    "goal_x",
+    "goal_y",       "scorer",          "com_rule",     "seed",
+    "status",       "cause",           "steps",        "distance_to_goal_m",
+    "body_path_m",  "walked_m",        "min_margin_m", "mean_margin_m",
+    "time_total_s", "time_per_step_ms"};
 constexpr std::array<std::string_view, 2> kTiming{"time_total_s", "time_per_step_ms"};
 
 std::string fmt(double v, const char* format) {
@@ -273,6 +256,7 @@ std::string runs_csv(const std::vector<RunRow>& rows) {
                                      r.kind,
                                      fmt(r.difficulty, "%.2f"),
                                      r.robot,
+                                     r.feasible ? "1" : "0",
                                      std::to_string(r.pair),
                                      fmt(r.start_goal.start.x(), "%.4f"),
                                      fmt(r.start_goal.start.y(), "%.4f"),
@@ -324,25 +308,27 @@ std::vector<RunRow> parse_runs_csv(const std::string& text, const std::string& w
       r.kind = f[3];
       r.difficulty = parse_double(f[4], where + ", difficulty");
       r.robot = f[5];
-      r.pair = static_cast<int>(parse_int(f[6], where + ", pair"));
-      r.start_goal.start = {parse_double(f[7], where + ", start_x"),
-                            parse_double(f[8], where + ", start_y"),
-                            parse_double(f[9], where + ", start_yaw")};
-      r.start_goal.goal = {parse_double(f[10], where + ", goal_x"),
-                           parse_double(f[11], where + ", goal_y")};
-      r.scorer = f[12];
-      r.com_rule = com_rule_from_string(f[13]);
-      r.seed = static_cast<std::uint64_t>(parse_int(f[14], where + ", seed"));
-      r.status = planners::plan_status_from_string(f[15]);
-      r.cause = planners::failure_cause_from_string(f[16]);
-      r.steps = static_cast<int>(parse_int(f[17], where + ", steps"));
-      r.distance_to_goal_m = parse_double(f[18], where + ", distance_to_goal_m");
-      r.body_path_m = parse_double(f[19], where + ", body_path_m");
-      r.walked_m = parse_double(f[20], where + ", walked_m");
-      r.min_margin_m = parse_double(f[21], where + ", min_margin_m");
-      r.mean_margin_m = parse_double(f[22], where + ", mean_margin_m");
-      r.time_total_s = parse_double(f[23], where + ", time_total_s");
-      r.time_per_step_ms = parse_double(f[24], where + ", time_per_step_ms");
+      if (f[6] != "0" && f[6] != "1") throw Error(where + ", feasible: expected 0 or 1");
+      r.feasible = f[6] == "1";
+      r.pair = static_cast<int>(parse_int(f[7], where + ", pair"));
+      r.start_goal.start = {parse_double(f[8], where + ", start_x"),
+                            parse_double(f[9], where + ", start_y"),
+                            parse_double(f[10], where + ", start_yaw")};
+      r.start_goal.goal = {parse_double(f[11], where + ", goal_x"),
+                           parse_double(f[12], where + ", goal_y")};
+      r.scorer = f[13];
+      r.com_rule = com_rule_from_string(f[14]);
+      r.seed = static_cast<std::uint64_t>(parse_int(f[15], where + ", seed"));
+      r.status = planners::plan_status_from_string(f[16]);
+      r.cause = planners::failure_cause_from_string(f[17]);
+      r.steps = static_cast<int>(parse_int(f[18], where + ", steps"));
+      r.distance_to_goal_m = parse_double(f[19], where + ", distance_to_goal_m");
+      r.body_path_m = parse_double(f[20], where + ", body_path_m");
+      r.walked_m = parse_double(f[21], where + ", walked_m");
+      r.min_margin_m = parse_double(f[22], where + ", min_margin_m");
+      r.mean_margin_m = parse_double(f[23], where + ", mean_margin_m");
+      r.time_total_s = parse_double(f[24], where + ", time_total_s");
+      r.time_per_step_ms = parse_double(f[25], where + ", time_per_step_ms");
     } catch (const Error& e) {
       const std::string m = e.what();
       throw Error(m.rfind(what, 0) == 0 ? m : where + ": " + m);
@@ -382,6 +368,34 @@ std::string success_table(const SuiteInfo& s, const std::vector<RunRow>& rows) {
   return out;
 }
 
+/// Runs on terrains that are infeasible by construction, per kind and scorer:
+/// how many the planner refused (any status but success) and how many it
+/// wrongly planned. Empty when every terrain is feasible.
+std::string refused_table(const SuiteInfo& s, const std::vector<RunRow>& rows) {
+  std::map<std::pair<std::string, std::string>, std::pair<int, int>> m;  // → (runs, refused)
+  std::vector<std::string> kinds;
+  for (const RunRow& r : rows) {
+    if (r.feasible) continue;
+    if (std::find(kinds.begin(), kinds.end(), r.kind) == kinds.end()) kinds.push_back(r.kind);
+    auto& c = m[{r.kind, r.scorer}];
+    ++c.first;
+    c.second += !ok(r);
+  }
+  if (m.empty()) return "";
+  std::ostringstream o;
+  o << "## Infeasible by construction: refused\n\n"
+       "No plan exists on these terrains (docs/terrain.md); each run should be refused. "
+       "Refused / runs, and the runs that wrongly reached the goal.\n\n"
+       "| kind | scorer | refused | wrongly planned |\n|---|---|---|---|\n";
+  for (const auto& kind : kinds)
+    for (const auto& l : labels_of(s))
+      if (auto it = m.find({kind, l}); it != m.end())
+        o << "| " << kind << " | " << l << " | " << it->second.second << "/" << it->second.first
+          << " | " << it->second.first - it->second.second << " |\n";
+  o << "\n";
+  return o.str();
+}
+
 std::string summary_markdown(const SuiteInfo& s, const std::vector<RunRow>& rows,
                              const std::vector<std::string>& pictures, double seconds,
                              int threads) {
@@ -401,7 +415,8 @@ std::string summary_markdown(const SuiteInfo& s, const std::vector<RunRow>& rows
   o << "## Success rate per terrain kind and scorer\n\n"
        "Success: the COM ends within the goal tolerance. In brackets: the 95 % Wilson score "
        "interval.\n\n"
-    << success_table(s, rows) << "\n";
+    << success_table(s, rows) << "\n"
+    << refused_table(s, rows);
 
   o << "## Medians per kind and scorer\n\n"
        "Steps: of the successful runs. Margins: the smallest and the mean margin of each run "

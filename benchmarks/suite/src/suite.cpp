@@ -14,6 +14,7 @@
 #include "footfall/error.hpp"
 #include "footfall/io/atomic_file.hpp"
 #include "footfall/learning/weights_io.hpp"
+#include "footfall/model/action_grid.hpp"
 #include "footfall/model/rng.hpp"
 #include "footfall/model/robot_model.hpp"
 #include "footfall/parallel.hpp"
@@ -192,6 +193,77 @@ ScorerSpec scorer_spec(const Where& w, const json& j, const std::string& field,
   return s;
 }
 
+/// The furthest one foot moves forward in one step: the action grid's last
+/// row at the robot's grid cell [m].
+double step_reach_m(const std::string& grid, const RobotModel& robot) {
+  const ActionGrid g = action_grid_preset(grid, robot.grid_cell_m);
+  return (g.first_row + g.rows - 1) * g.cell_m;
+}
+
+/// A size of the generator in metres, given either as `key` [m] or as
+/// `key_x_<unit>` (a multiple of the robot's `unit_m`); 0 when neither is there.
+double size_m(const Where& w, const json& g, const std::string& field, const std::string& key,
+              const std::string& unit, double unit_m, double hi_m) {
+  const std::string rel = key + "_x_" + unit;
+  if (g.contains(key) && g.contains(rel))
+    w.fail(field + "." + rel, "give '" + key + "' or '" + rel + "', not both");
+  if (g.contains(key)) return number(w, g.at(key), field + "." + key, 0.0, hi_m);
+  if (g.contains(rel)) return unit_m * number(w, g.at(rel), field + "." + rel, 0.0, hi_m / unit_m);
+  return 0.0;
+}
+
+/// The generator options of a `generate` entry for one kind and the entry's
+/// robot; robot-relative sizes are turned into metres here.
+terrain::GeneratorOptions generator_options(const Where& w, const json& g, const std::string& field,
+                                            const std::string& kind, const RobotModel& robot,
+                                            const std::string& grid) {
+  static const std::set<std::string> kKeys{"kind",
+                                           "kinds",
+                                           "difficulty",
+                                           "difficulties",
+                                           "seed",
+                                           "length",
+                                           "width",
+                                           "cell",
+                                           "scale",
+                                           "start_pad",
+                                           "end_pad",
+                                           "step_height",
+                                           "step_height_x_max_step",
+                                           "gap",
+                                           "gap_x_step_reach",
+                                           "corridor_width",
+                                           "corridor_width_x_body_width"};
+  for (const auto& [key, value] : g.items())
+    if (!kKeys.count(key)) w.fail(field + "." + key, "unknown generator option");
+  terrain::GeneratorOptions o;
+  try {
+    o.kind = terrain::terrain_kind_from_string(kind);
+  } catch (const Error& err) {
+    w.fail(field, err.what());
+  }
+  if (g.contains("seed"))
+    o.seed = static_cast<std::uint64_t>(integer(w, g.at("seed"), field + ".seed", 0, (1LL << 62)));
+  if (g.contains("length")) o.length_m = number(w, g.at("length"), field + ".length", 0.5, 200.0);
+  if (g.contains("width")) o.width_m = number(w, g.at("width"), field + ".width", 0.5, 200.0);
+  if (g.contains("cell")) o.cell_m = number(w, g.at("cell"), field + ".cell", 0.002, 1.0);
+  if (g.contains("scale")) o.scale = number(w, g.at("scale"), field + ".scale", 0.1, 10.0);
+  if (g.contains("start_pad"))
+    o.start_pad_m = number(w, g.at("start_pad"), field + ".start_pad", 0.0, 200.0);
+  if (g.contains("end_pad"))
+    o.end_pad_m = number(w, g.at("end_pad"), field + ".end_pad", 0.0, 200.0);
+  o.step_height_m = size_m(w, g, field, "step_height", "max_step", robot.max_step_height_m, 1.0);
+  o.gap_m = size_m(w, g, field, "gap", "step_reach", step_reach_m(grid, robot), 200.0);
+  o.corridor_width_m =
+      size_m(w, g, field, "corridor_width", "body_width", robot.body_width_m, 200.0);
+  try {
+    o.validate();
+  } catch (const Error& err) {
+    w.fail(field, err.what());
+  }
+  return o;
+}
+
 }  // namespace
 
 std::size_t Suite::run_count() const {
@@ -326,6 +398,10 @@ Suite parse_suite(const std::string& text, const std::string& base_dir, const st
         pairs_of(w, member(w, entry, field, "pairs"), field + ".pairs", s.terrains.size(), given);
     check_name(w, field + ".name", t.name);
     check_name(w, field + ".kind", t.kind);
+    if (entry.contains("feasible")) {
+      if (!entry.at("feasible").is_boolean()) w.fail(field + ".feasible", "must be true or false");
+      t.feasible = entry.at("feasible").get<bool>();
+    }
     try {
       (void)robot_preset(t.robot);
     } catch (const Error& e) {
@@ -334,6 +410,13 @@ Suite parse_suite(const std::string& text, const std::string& base_dir, const st
     if (!names.insert(t.name).second)
       w.fail(field, "the terrain name '" + t.name + "' is used twice");
     s.terrains.push_back(std::move(t));
+  };
+  const auto robot_of = [&](const std::string& field, const std::string& name) {
+    try {
+      return robot_preset(name);
+    } catch (const Error& e) {
+      w.fail(field + ".robot", e.what());
+    }
   };
   for (std::size_t i = 0; i < terrains.size(); ++i) {
     const std::string field = "terrains[" + std::to_string(i) + "]";
@@ -367,31 +450,20 @@ Suite parse_suite(const std::string& text, const std::string& base_dir, const st
         difficulties.push_back(number(w, member(w, g, field + ".generate", "difficulty"),
                                       field + ".generate.difficulty", 0.0, 1.0));
       }
-      const std::uint64_t gseed =
-          g.contains("seed") ? static_cast<std::uint64_t>(integer(
-                                   w, g.at("seed"), field + ".generate.seed", 0, (1LL << 62)))
-                             : 1;
       const terrain::SampleOptions sample =
           sample_options(w, e.value("sample", json()), field + ".sample");
+      const std::string prefix =
+          e.contains("prefix") ? string(w, e.at("prefix"), field + ".prefix") + "_" : "";
       for (const std::string& kind : kinds) {
-        terrain::GeneratorOptions o;
-        try {
-          o.kind = terrain::terrain_kind_from_string(kind);
-        } catch (const Error& err) {
-          w.fail(field + ".generate", err.what());
-        }
-        o.seed = gseed;
-        if (g.contains("length"))
-          o.length_m = number(w, g.at("length"), field + ".generate.length", 0.5, 200.0);
-        if (g.contains("width"))
-          o.width_m = number(w, g.at("width"), field + ".generate.width", 0.5, 200.0);
+        terrain::GeneratorOptions o =
+            generator_options(w, g, field + ".generate", kind, robot_of(field, robot), s.grid);
         for (double d : difficulties) {
           o.difficulty = d;
           char name[64];
           std::snprintf(name, sizeof name, "%s_d%02d", kind.c_str(),
                         static_cast<int>(std::lround(d * 10)));
           TerrainCase t;
-          t.name = name;
+          t.name = prefix + name;
           t.kind = kind;
           t.difficulty = d;
           t.generator = o;
@@ -505,6 +577,7 @@ RunRow row_of(const Suite& s, const Run& r, const planners::PlanResult& p) {
   row.kind = t.kind;
   row.difficulty = t.difficulty;
   row.robot = t.robot;
+  row.feasible = t.feasible;
   row.pair = static_cast<int>(r.pair);
   row.start_goal = t.pairs[r.pair];
   row.scorer = s.scorers[r.scorer].label;

@@ -24,6 +24,7 @@ py::dict row_dict(const bench::RunRow& r) {
   d["kind"] = r.kind;
   d["difficulty"] = r.difficulty;
   d["robot"] = r.robot;
+  d["feasible"] = r.feasible;
   d["pair"] = r.pair;
   d["start"] =
       py::make_tuple(r.start_goal.start.x(), r.start_goal.start.y(), r.start_goal.start.z());

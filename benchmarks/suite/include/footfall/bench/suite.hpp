@@ -42,6 +42,9 @@ struct TerrainCase {
   std::string file;                                             ///< … read from this file
   terrain::SampleOptions sample{};
   std::string robot{"small"};
+  /// False when no plan exists by construction (a wall, a wide gap): every
+  /// run on it must be refused, and the summary counts refusals, not successes.
+  bool feasible{true};
   std::vector<StartGoal> pairs;
 };
 
@@ -85,6 +88,7 @@ struct RunRow {
   std::string suite, terrain, kind;
   double difficulty{std::numeric_limits<double>::quiet_NaN()};
   std::string robot;
+  bool feasible{true};  ///< the terrain's: false when every run must be refused
   int pair{0};
   StartGoal start_goal{};
   std::string scorer;
