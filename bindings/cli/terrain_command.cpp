@@ -125,7 +125,8 @@ void write_cells_csv(const std::string& path, const FootholdMap& map) {
 int gen(std::span<char* const> argv) {
   std::vector<OptionSpec> specs{
       {"kind", "K",
-       "flat, slope, rough, stairs_up, stairs_down, stepping_stones, gaps, blocks or pyramid",
+       "flat, slope, rough, stairs_up, stairs_down, stepping_stones, gaps, blocks, pyramid, "
+       "risers, platforms, cinder_blocks, corridor, wall or wide_gap",
        "flat"},
       {"difficulty", "D", "0 (easiest) to 1 (hardest)", "0.3"},
       {"seed", "S", "random seed", "1"},
@@ -133,6 +134,11 @@ int gen(std::span<char* const> argv) {
       {"width", "M", "width along y [m]", "2"},
       {"resolution", "M", "cell and voxel size [m]", "0.02"},
       {"scale", "F", "multiplies every feature length and height (2 for the medium robot)", "1"},
+      {"end-pad", "M", "flat ground after the feature [m]; 0: 0.5 x scale", "0"},
+      {"step-height", "M",
+       "risers, wall: rise; platforms: height change; cinder_blocks: layer [m]; 0: from D", "0"},
+      {"gap", "M", "platforms, wide_gap: gap width [m]; 0: from D", "0"},
+      {"corridor-width", "M", "corridor: free width [m]; 0: from D", "0"},
       {"out", "FILE", "write the terrain here (.bt or .ot)", ""},
       {"png", "FILE", "also draw its footholds here (PNG)", ""},
   };
@@ -154,6 +160,10 @@ int gen(std::span<char* const> argv) {
   o.width_m = a.number("width", 0.1, 1000.0);
   o.cell_m = a.number("resolution", 1e-3, 1.0);
   o.scale = a.number("scale", 0.1, 10.0);
+  o.end_pad_m = a.number("end-pad", 0.0, 1000.0);
+  o.step_height_m = a.number("step-height", 0.0, 1.0);
+  o.gap_m = a.number("gap", 0.0, 1000.0);
+  o.corridor_width_m = a.number("corridor-width", 0.0, 1000.0);
   const HeightGrid heights = terrain::generate_heights(o);
   const terrain::Terrain t = terrain::Terrain::from_heights(heights);
   {
@@ -174,6 +184,11 @@ int import(std::span<char* const> argv) {
       {"cell", "M", "heightmap: metres per pixel or CSV entry", ""},
       {"z-scale", "S", "PGM: height = grey / max grey x S [m]", "1"},
       {"origin", "X,Y", "heightmap: world position of the grid's min corner [m]", "0,0"},
+      {"end-pad", "M", "flat ground after the feature [m]; 0: 0.5 x scale", "0"},
+      {"step-height", "M",
+       "risers, wall: rise; platforms: height change; cinder_blocks: layer [m]; 0: from D", "0"},
+      {"gap", "M", "platforms, wide_gap: gap width [m]; 0: from D", "0"},
+      {"corridor-width", "M", "corridor: free width [m]; 0: from D", "0"},
       {"out", "FILE", "write the terrain here (.bt or .ot)", ""},
       {"png", "FILE", "also draw its footholds here (PNG)", ""},
   };

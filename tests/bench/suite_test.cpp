@@ -336,6 +336,49 @@ TEST(Suite, TheHardSuitesRisesAreWithinTheStepLimitAsSampled) {
   EXPECT_GE(checked, 8);
 }
 
+/// The longest stretch along x in which no cell within 0.3 m of y = 0 is a
+/// valid foothold, from the last column with one to the next [m].
+double longest_stride_needed_m(const TerrainCase& t, double cell_m) {
+  terrain::SampleOptions o;
+  o.cell_m = cell_m;
+  const FootholdMap map =
+      terrain::Terrain::from_heights(terrain::generate_heights(*t.generator)).sample(o);
+  const GridGeometry& g = map.geometry();
+  double longest = 0.0;
+  int last = -1;
+  for (int i = 0; i < g.nx; ++i) {
+    bool any = false;
+    for (int j = 0; j < g.ny && !any; ++j)
+      any = std::abs(g.centre_W(i, j).y()) <= 0.3 && map.cell(i, j).valid();
+    if (!any) continue;
+    if (last >= 0) longest = std::max(longest, (i - last) * g.cell_m);
+    last = i;
+  }
+  return longest;
+}
+
+TEST(Suite, TheHardSuitesGapsAreWithinTheStepReachAsSampled) {
+  // A foot moves at most 12 cells ahead with nav144; a feasible terrain must
+  // leave no longer stretch without footholds, an infeasible gap a longer one.
+  // (Necessary, not sufficient, on the 2-D stone and block fields.)
+  const Suite h = load_suite(kSuites + "/hard.json");
+  int checked = 0;
+  for (const TerrainCase& t : h.terrains) {
+    if (!t.generator || (t.kind != "platforms" && t.kind != "stepping_stones" &&
+                         t.kind != "cinder_blocks" && t.kind != "wide_gap"))
+      continue;
+    const RobotModel robot = robot_preset(t.robot);
+    const double reach = 12 * robot.grid_cell_m,
+                 stride = longest_stride_needed_m(t, robot.grid_cell_m);
+    if (t.feasible)
+      EXPECT_LE(stride, reach + 1e-9) << t.name;
+    else
+      EXPECT_GE(stride, 2.0 * reach) << t.name;
+    ++checked;
+  }
+  EXPECT_GE(checked, 10);
+}
+
 TEST(Suite, LookaheadAndMapSizeAreRead) {
   const Suite s = parse_suite(
       R"({"format": "footfall.suite", "version": 1, "name": "t", "lookahead_steps": 0,
