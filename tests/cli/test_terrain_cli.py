@@ -11,7 +11,8 @@ import pytest
 CLI = os.environ.get("FOOTFALL_CLI", "footfall")
 DATA = os.environ.get("FOOTFALL_DATA_DIR", "data")
 KINDS = ["flat", "slope", "rough", "stairs_up", "stairs_down", "stepping_stones", "gaps",
-         "blocks", "pyramid"]
+         "blocks", "pyramid", "risers", "platforms", "cinder_blocks", "corridor", "wall",
+         "wide_gap"]
 
 
 def run(*args):
@@ -172,6 +173,10 @@ def test_bad_generator_options():
     expect_bad_input(run("terrain", "gen", "--kind", "lava", "--out", "x.bt"), "lava", "pyramid")
     expect_bad_input(run("terrain", "gen", "--difficulty", "2", "--out", "x.bt"), "--difficulty")
     expect_bad_input(run("terrain", "gen", "--kind", "flat"), "--out")
+    expect_bad_input(run("terrain", "gen", "--kind", "slope", "--gap", "0.2", "--out", "x.bt"),
+                     "gap_m", "does not apply")
+    expect_bad_input(run("terrain", "gen", "--kind", "risers", "--step-height", "2", "--out",
+                         "x.bt"), "--step-height")
     expect_bad_input(run("terrain", "frobnicate"), "unknown terrain command")
 
 
