@@ -23,6 +23,8 @@ constexpr NameTable<TerrainKind, 15> kKinds{
 constexpr std::size_t kCurriculumKinds = 9;
 
 constexpr double kEndPad_m = 0.5;
+/// 200 MB of heights: a fine voxel over a large map would exhaust memory.
+constexpr double kMaxCells = 5e7;
 
 double effective_end_pad_m(const GeneratorOptions& o) {
   return o.end_pad_m > 0.0 ? o.end_pad_m : kEndPad_m * o.scale;
@@ -112,6 +114,9 @@ void GeneratorOptions::validate() const {
                 " leaves no room for the feature on a " + std::to_string(length_m) + " m terrain");
   if (length_m / cell_m > 1e5 || width_m / cell_m > 1e5)
     throw Error("terrain generator: more than 100000 cells along a side");
+  if ((length_m / cell_m) * (width_m / cell_m) > kMaxCells)
+    throw Error("terrain generator: length_m × width_m / cell_m² is more than " +
+                std::to_string(static_cast<long long>(kMaxCells)) + " cells");
   using K = TerrainKind;
   check_override(*this, step_height_m, "step_height_m", 1.0,
                  {K::kRisers, K::kPlatforms, K::kCinderBlocks, K::kWall});

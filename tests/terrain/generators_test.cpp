@@ -419,6 +419,11 @@ TEST(HardGenerators, BadOverridesAreRefusedByName) {
   o = {};
   o.end_pad_m = 5.5;
   expect_error([&] { (void)generate_heights(o); }, {"no room"});
+  o = {};
+  o.length_m = 200.0;
+  o.width_m = 200.0;
+  o.cell_m = 0.002;
+  expect_error([&] { (void)generate_heights(o); }, {"cell_m", "cells"});
 }
 
 }  // namespace
