@@ -9,6 +9,10 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_library(footfall_planners SHARED
   src/body_path.cpp
+  src/body_feasibility.cpp
+  src/body_feasibility_detail.cpp
+  src/body_feasibility_queries.cpp
+  src/connectivity.cpp
   src/footstep_planner.cpp
 )
 add_library(footfall::planners ALIAS footfall_planners)

@@ -1,0 +1,127 @@
+#pragma once
+/// @file
+/// Where the body can stand: a grid over body poses (x, y, yaw) that says, per
+/// pose, whether each of the four legs finds footholds under its hip at
+/// heights the legs can reach together, and how good the stance is (a cost
+/// ≥ 1). Built once from a foothold map; immutable and const afterwards, so
+/// many threads may share it. Queries are O(1).
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "footfall/model/foothold_map.hpp"
+#include "footfall/model/robot_model.hpp"
+
+namespace footfall::planners {
+
+/// Why a body pose is not standable.
+enum class BodyPoseReason : std::uint8_t {
+  kStandable,    ///< "standable"
+  kNoFootholds,  ///< "no_footholds": a leg's region has no valid foothold (a gap)
+  kStepTooHigh,  ///< "step_too_high": the feet's heights do not fit the legs' reach
+  kOffMap,       ///< "off_map": the pose or a leg's whole region is off the map
+};
+std::string_view to_string(BodyPoseReason reason);
+/// @throws Error for an unknown name.
+BodyPoseReason body_pose_reason_from_string(std::string_view name);
+std::span<const std::string_view> body_pose_reason_names();
+
+/// How the pose grid is laid out and scored.
+struct BodyFeasibilityOptions {
+  /// x–y cell of the pose grid [m]. 0.08 m is under a quarter of the small
+  /// robot's body length (0.36 m), so a move of one cell shifts each foot's
+  /// region by less than its half-width; 0 derives it as body_length_m / 5.
+  double cell_m{0.08};
+  int yaw_bins{16};  ///< yaw bins over [0, 2π); bin b is centred on yaw b·2π/yaw_bins
+  /// Radius of a foot's region, as a fraction of the leg's horizontal reach at
+  /// the nominal height. The region is the world-axis square inscribed in that
+  /// disc around the hip's ground projection; its width is how wide a gap one
+  /// foot can step over.
+  double reach_fraction{0.5};
+  double density_weight{1.0};  ///< cost per unit of missing foothold fraction under the legs
+  double slope_weight{1.0};    ///< cost per radian of mean foothold slope under the legs
+  double height_weight{0.5};   ///< cost per max_step_height_m of height spread under the legs
+  std::size_t max_bytes{std::size_t{256} << 20};  ///< refuse bigger grids before allocating
+
+  /// @throws Error naming the field that is out of range.
+  void validate() const;
+};
+
+/// The pose grid. Pose (i, j, b) is the body centre at geometry().centre_W(i, j)
+/// with yaw b·2π/yaw_bins [rad].
+class BodyFeasibilityMap {
+ public:
+  BodyFeasibilityMap() = default;
+
+  /// Builds the grid over `map`, or over its part inside `roi_W` [m].
+  /// @throws Error when the robot, the options or the map are invalid, the
+  /// region misses the map, or the grid would need more than options.max_bytes.
+  static BodyFeasibilityMap build(const FootholdMap& map, const RobotModel& robot,
+                                  const BodyFeasibilityOptions& options = {},
+                                  const std::optional<Eigen::AlignedBox2d>& roi_W = std::nullopt);
+
+  // ---- queries by world pose (nearest cell and yaw bin; off the grid: kOffMap)
+  bool standable(double x_m, double y_m, double yaw_rad) const;
+  /// +∞ where not standable.
+  double cost(double x_m, double y_m, double yaw_rad) const;
+  BodyPoseReason reason(double x_m, double y_m, double yaw_rad) const;
+  bool standable_any_yaw(double x_m, double y_m) const;
+
+  /// The standable pose nearest to `pose_W` (x, y [m], yaw [rad]) whose centre
+  /// lies within `radius_m` of it, by distance plus yaw_radius_m() per radian
+  /// of turn: `pose_W` itself when it is standable, else a cell centre and bin.
+  std::optional<Eigen::Vector3d> nearest_standable(const Eigen::Vector3d& pose_W,
+                                                   double radius_m) const;
+  /// True when some pose (any yaw) centred within `radius_m` of `p_W` is standable.
+  bool standable_within(const Eigen::Vector2d& p_W, double radius_m) const;
+
+  // ---- geometry
+  const GridGeometry& geometry() const { return geometry_; }
+  int yaw_bins() const { return yaw_bins_; }
+  double yaw_of_bin(int b) const;
+  int bin_of_yaw(double yaw_rad) const;
+  /// The cell (i, j) under (x, y), or nothing off the grid.
+  std::optional<Eigen::Vector2i> cell_of(double x_m, double y_m) const;
+  double foot_region_half_m() const { return foot_half_m_; }  ///< half-width of a foot's square
+  /// Hip-to-foot heights the legs reach anywhere in their region [m]: (min, max).
+  Eigen::Vector2d leg_height_range_m() const { return leg_height_m_; }
+  double max_step_height_m() const { return max_step_m_; }
+  double yaw_radius_m() const { return yaw_radius_m_; }  ///< metres a pose "costs" per radian
+  std::size_t bytes() const { return poses_.size() * sizeof(Pose); }
+
+  // ---- queries by index (no bounds checks: 0 ≤ i < nx, 0 ≤ j < ny, 0 ≤ b < yaw_bins)
+  std::size_t index(int i, int j, int b) const {
+    return (static_cast<std::size_t>(j) * geometry_.nx + i) * yaw_bins_ + b;
+  }
+  BodyPoseReason reason_at(std::size_t k) const { return poses_[k].reason; }
+  bool standable_at(std::size_t k) const { return poses_[k].reason == BodyPoseReason::kStandable; }
+  double cost_at(std::size_t k) const { return poses_[k].cost; }
+  /// Per leg (in kLegs order) the height the foot stands at: the highest
+  /// valid foothold in its region [m] (NaN where there is none).
+  const std::array<float, 4>& support_m_at(std::size_t k) const { return poses_[k].support_m; }
+
+ private:
+  struct Pose {
+    std::array<float, 4> support_m;
+    float cost;
+    BodyPoseReason reason;
+  };
+  std::optional<std::size_t> index_of(double x_m, double y_m, double yaw_rad) const;
+
+  GridGeometry geometry_{};
+  int yaw_bins_{0};
+  double foot_half_m_{0.0}, max_step_m_{0.0}, yaw_radius_m_{0.0};
+  Eigen::Vector2d leg_height_m_{Eigen::Vector2d::Zero()};
+  std::vector<Pose> poses_;
+
+  friend class BodyFeasibilityBuilder;
+};
+
+}  // namespace footfall::planners

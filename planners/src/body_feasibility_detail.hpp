@@ -1,0 +1,62 @@
+#pragma once
+/// @file
+/// Internals of the body feasibility map: the legs' reach regions derived from
+/// the robot, and per-foothold-cell statistics over a square window (computed
+/// once, so each pose × leg query is one lookup).
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <vector>
+
+#include "footfall/model/foothold_map.hpp"
+#include "footfall/model/robot_model.hpp"
+
+namespace footfall::planners::detail {
+
+/// Where one foot may stand relative to its hip.
+struct LegRegion {
+  double horizontal_reach_m{0.0};  ///< at the nominal height, worst direction
+  double half_m{0.0};              ///< half-width of the world-axis square region
+  double height_min_m{0.0};        ///< hip-to-foot height range reachable over the
+  double height_max_m{0.0};        ///< whole square (centre and corners)
+};
+
+/// Derives the region from the robot's kinematics (LegReach): the horizontal
+/// reach at the nominal height, scaled by `reach_fraction`, inscribed as a
+/// square; then the heights reachable at its centre and corners.
+/// @throws Error when the nominal stance itself is out of reach.
+LegRegion leg_region(const RobotModel& robot, double reach_fraction);
+
+/// Statistics of the valid footholds inside a (2k+1)² window centred on each
+/// foothold cell, for centres up to k cells off the map (a padded grid).
+class FootWindows {
+ public:
+  struct Stats {
+    float max_m;      ///< highest valid foothold (NaN: none)
+    float min_m;      ///< lowest valid foothold (NaN: none)
+    float density;    ///< valid cells / window cells
+    float slope_rad;  ///< mean slope of the valid cells
+  };
+
+  /// Bytes a window grid over `geo` with half-width `k` cells needs (result and scratch).
+  static double bytes_needed(const GridGeometry& geo, int k);
+  FootWindows(const FootholdMap& map, int k);
+
+  /// The window around the foothold cell under p_W, or nullptr when the
+  /// window lies wholly off the map.
+  const Stats* at(const Eigen::Vector2d& p_W) const {
+    const double u = (p_W.x() - origin_W_.x()) * inv_cell_;
+    const double v = (p_W.y() - origin_W_.y()) * inv_cell_;
+    if (!(u >= 0.0 && v >= 0.0 && u < px_ && v < py_)) return nullptr;  // NaN-safe
+    return &stats_[static_cast<std::size_t>(v) * static_cast<std::size_t>(px_) +
+                   static_cast<std::size_t>(u)];
+  }
+
+ private:
+  Eigen::Vector2d origin_W_;  ///< min corner of the padded grid
+  double inv_cell_{0.0};
+  int px_{0}, py_{0};
+  std::vector<Stats> stats_;
+};
+
+}  // namespace footfall::planners::detail
