@@ -82,15 +82,16 @@ class BodyFeasibilityBuilder {
     m.yaw_radius_m_ = 0.5 * std::hypot(robot.body_length_m, robot.body_width_m);
     m.leg_height_m_ = {region.height_min_m, region.height_max_m};
     const detail::FootWindows windows(map, k);
-    m.poses_.resize(m.geometry_.cell_count() * static_cast<std::size_t>(m.yaw_bins_));
-    for (int b = 0; b < m.yaw_bins_; ++b) {
-      const Eigen::Rotation2Dd r(m.yaw_of_bin(b));
-      std::array<Eigen::Vector2d, 4> hips;
-      for (Leg leg : kLegs) hips[index(leg)] = r * robot.hip_B(leg);
-      for (int j = 0; j < m.geometry_.ny; ++j)
-        for (int i = 0; i < m.geometry_.nx; ++i)
-          m.poses_[m.index(i, j, b)] = evaluate(m, windows, m.geometry_.centre_W(i, j), hips, o);
-    }
+    m.poses_.reserve(m.geometry_.cell_count() * static_cast<std::size_t>(m.yaw_bins_));
+    std::vector<std::array<Eigen::Vector2d, 4>> hips(m.yaw_bins_);  // per bin, world axes
+    for (int b = 0; b < m.yaw_bins_; ++b)
+      for (Leg leg : kLegs)
+        hips[b][index(leg)] = Eigen::Rotation2Dd(m.yaw_of_bin(b)) * robot.hip_B(leg);
+    // In index order (x fastest, yaw innermost), so the poses are appended.
+    for (int j = 0; j < m.geometry_.ny; ++j)
+      for (int i = 0; i < m.geometry_.nx; ++i)
+        for (int b = 0; b < m.yaw_bins_; ++b)
+          m.poses_.push_back(evaluate(m, windows, m.geometry_.centre_W(i, j), hips[b], o));
     return m;
   }
 
@@ -134,21 +135,21 @@ class BodyFeasibilityBuilder {
     float lowest = bottom;                                               // any foothold
     bool empty = false;
     for (int l = 0; l < 4; ++l) {
-      const detail::FootWindows::Stats* s = windows.at(centre_W + hips[l]);
-      if (s == nullptr) {
+      detail::FootWindows::Stats s;
+      if (!windows.at(centre_W + hips[l], s)) {
         pose.reason = BodyPoseReason::kOffMap;
         return pose;
       }
-      pose.support_m[l] = s->max_m;
-      if (std::isnan(s->max_m)) {
+      pose.support_m[l] = s.max_m;
+      if (std::isnan(s.max_m)) {
         empty = true;
         continue;
       }
-      density += s->density;
-      slope += s->slope_rad;
-      top = std::max(top, s->max_m);
-      bottom = std::min(bottom, s->max_m);
-      lowest = std::min(lowest, s->min_m);
+      density += s.density;
+      slope += s.slope_rad;
+      top = std::max(top, s.max_m);
+      bottom = std::min(bottom, s.max_m);
+      lowest = std::min(lowest, s.min_m);
     }
     if (empty) {
       pose.reason = BodyPoseReason::kNoFootholds;

@@ -109,22 +109,25 @@ LegRegion leg_region(const RobotModel& robot, double reach_fraction) {
 
 double FootWindows::bytes_needed(const GridGeometry& geo, int k) {
   const double cells = (geo.nx + 2.0 * k + 1.0) * (geo.ny + 2.0 * k + 1.0);
-  // Stats, two float extreme grids, a count and a slope summed-area table.
-  return cells * (sizeof(Stats) + 2 * sizeof(float) + sizeof(int) + sizeof(double));
+  // Two float extreme grids, a count and a slope summed-area table, scratch lines.
+  return cells * (2 * sizeof(float) + sizeof(int) + sizeof(double)) +
+         4.0 * (geo.nx + geo.ny + 4.0 * k) * sizeof(float);
 }
 
-FootWindows::FootWindows(const FootholdMap& map, int k) {
+FootWindows::FootWindows(const FootholdMap& map, int k) : k_(k) {
   const GridGeometry& fg = map.geometry();
   px_ = fg.nx + 2 * k;
   py_ = fg.ny + 2 * k;
   origin_W_ = fg.origin_W - k * fg.cell_m * Eigen::Vector2d::Ones();
   inv_cell_ = 1.0 / fg.cell_m;
+  inv_area_ = 1.0F / static_cast<float>((2 * k + 1) * (2 * k + 1));
   constexpr float kInf = std::numeric_limits<float>::infinity();
   const std::size_t n = static_cast<std::size_t>(px_) * py_;
-  std::vector<float> hi(n, -kInf), lo(n, kInf);
-  const std::size_t sw = static_cast<std::size_t>(px_) + 1;  // summed-area tables: (px+1)(py+1)
-  std::vector<int> count(sw * (py_ + 1), 0);
-  std::vector<double> slope(sw * (py_ + 1), 0.0);
+  hi_.assign(n, -kInf);
+  lo_.assign(n, kInf);
+  const std::size_t sw = static_cast<std::size_t>(px_) + 1;
+  count_.assign(sw * (py_ + 1), 0);
+  slope_.assign(sw * (py_ + 1), 0.0);
   for (int j = 0; j < py_; ++j) {
     for (int i = 0; i < px_; ++i) {
       const int a = i - k, b = j - k;
@@ -132,31 +135,19 @@ FootWindows::FootWindows(const FootholdMap& map, int k) {
       const FootholdCell* c = on ? &map.cell(a, b) : nullptr;
       const bool valid = c != nullptr && c->valid();
       const std::size_t p = static_cast<std::size_t>(j) * px_ + i;
-      if (valid) hi[p] = lo[p] = c->height_m;
+      if (valid) hi_[p] = lo_[p] = c->height_m;
       const std::size_t s = (j + 1) * sw + (i + 1);
-      count[s] = count[s - 1] + count[s - sw] - count[s - sw - 1] + (valid ? 1 : 0);
-      slope[s] = slope[s - 1] + slope[s - sw] - slope[s - sw - 1] + (valid ? c->slope_rad : 0.0);
+      count_[s] = count_[s - 1] + count_[s - sw] - count_[s - sw - 1] + (valid ? 1 : 0);
+      slope_[s] =
+          slope_[s - 1] + slope_[s - sw] - slope_[s - sw - 1] + (valid ? c->slope_rad : 0.0);
     }
   }
-  window_extreme(hi, px_, py_, k, [](float a, float b) { return a > b; });
-  window_extreme(lo, px_, py_, k, [](float a, float b) { return a < b; });
-  stats_.resize(n);
-  const float area = static_cast<float>((2 * k + 1) * (2 * k + 1));
-  for (int j = 0; j < py_; ++j) {
-    const int j0 = std::max(0, j - k), j1 = std::min(py_, j + k + 1);
-    for (int i = 0; i < px_; ++i) {
-      const int i0 = std::max(0, i - k), i1 = std::min(px_, i + k + 1);
-      const auto box = [&](const auto& t) {
-        return t[j1 * sw + i1] - t[j0 * sw + i1] - t[j1 * sw + i0] + t[j0 * sw + i0];
-      };
-      const int valid = box(count);
-      const std::size_t p = static_cast<std::size_t>(j) * px_ + i;
-      constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
-      stats_[p] = {valid > 0 ? hi[p] : kNaN, valid > 0 ? lo[p] : kNaN,
-                   static_cast<float>(valid) / area,
-                   valid > 0 ? static_cast<float>(box(slope) / valid) : 0.0F};
-    }
-  }
+  window_extreme(hi_, px_, py_, k, [](float a, float b) { return a > b; });
+  window_extreme(lo_, px_, py_, k, [](float a, float b) { return a < b; });
+  // No valid foothold in the window: NaN rather than an infinity.
+  constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+  for (std::size_t p = 0; p < n; ++p)
+    if (std::isinf(hi_[p])) hi_[p] = lo_[p] = kNaN;
 }
 
 }  // namespace footfall::planners::detail

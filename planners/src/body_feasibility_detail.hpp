@@ -5,6 +5,7 @@
 /// once, so each pose × leg query is one lookup).
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -42,21 +43,36 @@ class FootWindows {
   static double bytes_needed(const GridGeometry& geo, int k);
   FootWindows(const FootholdMap& map, int k);
 
-  /// The window around the foothold cell under p_W, or nullptr when the
-  /// window lies wholly off the map.
-  const Stats* at(const Eigen::Vector2d& p_W) const {
+  /// The window around the foothold cell under p_W; false (and `out`
+  /// untouched) when the window lies wholly off the map.
+  bool at(const Eigen::Vector2d& p_W, Stats& out) const {
     const double u = (p_W.x() - origin_W_.x()) * inv_cell_;
     const double v = (p_W.y() - origin_W_.y()) * inv_cell_;
-    if (!(u >= 0.0 && v >= 0.0 && u < px_ && v < py_)) return nullptr;  // NaN-safe
-    return &stats_[static_cast<std::size_t>(v) * static_cast<std::size_t>(px_) +
-                   static_cast<std::size_t>(u)];
+    if (!(u >= 0.0 && v >= 0.0 && u < px_ && v < py_)) return false;  // NaN-safe
+    const int i = static_cast<int>(u), j = static_cast<int>(v);
+    const std::size_t p = static_cast<std::size_t>(j) * px_ + i;
+    const std::size_t sw = static_cast<std::size_t>(px_) + 1;
+    const std::size_t i0 = std::max(0, i - k_), i1 = std::min(px_, i + k_ + 1);
+    const std::size_t j0 = std::max(0, j - k_), j1 = std::min(py_, j + k_ + 1);
+    const auto box = [&](const auto& t) {
+      return t[j1 * sw + i1] - t[j0 * sw + i1] - t[j1 * sw + i0] + t[j0 * sw + i0];
+    };
+    const int valid = box(count_);
+    out.max_m = hi_[p];
+    out.min_m = lo_[p];
+    out.density = static_cast<float>(valid) * inv_area_;
+    out.slope_rad = valid > 0 ? static_cast<float>(box(slope_) / valid) : 0.0F;
+    return true;
   }
 
  private:
   Eigen::Vector2d origin_W_;  ///< min corner of the padded grid
   double inv_cell_{0.0};
-  int px_{0}, py_{0};
-  std::vector<Stats> stats_;
+  int k_{0}, px_{0}, py_{0};
+  float inv_area_{0.0F};
+  std::vector<float> hi_, lo_;  ///< window extremes of valid heights (NaN: none)
+  std::vector<int> count_;      ///< summed-area table of valid cells, (px+1)(py+1)
+  std::vector<double> slope_;   ///< summed-area table of their slopes
 };
 
 }  // namespace footfall::planners::detail
