@@ -122,13 +122,13 @@ class Flood {
       if (d > closest_d_ + g_.cell_m) continue;
       for (const auto& m : kMoves) {
         const int i = p.x() + m[0], j = p.y() + m[1];
+        if (distance(i, j) >= d) continue;  // not toward the goal
         if (!on_grid(i, j)) {
           ++counts[static_cast<int>(BodyPoseReason::kOffMap)];
           continue;
         }
         const std::size_t t = map_.index(i, j, p.z());
-        if (seen[t] || distance(i, j) >= d) continue;
-        ++counts[static_cast<int>(move(k, t))];
+        if (!seen[t]) ++counts[static_cast<int>(move(k, t))];
       }
     }
     return dominant(counts);
@@ -172,6 +172,31 @@ ConnectivityStatus connectivity_status_from_string(std::string_view name) {
 }
 std::span<const std::string_view> connectivity_status_names() { return kStatuses.all(); }
 
+namespace {
+
+/// Puts a standable start into r.start_W (re-placed within the search radius
+/// when needed); false, with r filled as start_blocked, when there is none.
+bool place_start(const BodyFeasibilityMap& map, const Eigen::Vector3d& start_W,
+                 double search_radius_m, ConnectivityResult& r) {
+  r.start_W = start_W;
+  if (map.standable(start_W.x(), start_W.y(), start_W.z())) return true;
+  if (search_radius_m > 0.0) {
+    if (const auto moved = map.nearest_standable(start_W, search_radius_m)) {
+      r.start_W = *moved;
+      r.start_replaced = true;
+      return true;
+    }
+  }
+  r.status = ConnectivityStatus::kStartBlocked;
+  r.reason = map.reason(start_W.x(), start_W.y(), start_W.z());
+  r.message = format("the start pose (%.2f, %.2f, %.2f rad) is not standable", start_W.x(),
+                     start_W.y(), start_W.z()) +
+              ": " + describe(r.reason, map.max_step_height_m());
+  return false;
+}
+
+}  // namespace
+
 ConnectivityResult check_connectivity(const BodyFeasibilityMap& map, const Eigen::Vector3d& start_W,
                                       const Eigen::Vector2d& goal_W, double goal_tolerance_m,
                                       const ConnectivityOptions& options) {
@@ -183,7 +208,7 @@ ConnectivityResult check_connectivity(const BodyFeasibilityMap& map, const Eigen
       options.start_search_radius_m);
   FOOTFALL_CHECK(map.geometry().cell_count() > 0, "empty body feasibility map");
   ConnectivityResult r;
-  r.start_W = start_W;
+  if (!place_start(map, start_W, options.start_search_radius_m, r)) return r;
   Flood flood(map, goal_W, goal_tolerance_m);
   if (!map.standable_within(goal_W, goal_tolerance_m)) {
     r.status = ConnectivityStatus::kGoalBlocked;
@@ -192,21 +217,6 @@ ConnectivityResult check_connectivity(const BodyFeasibilityMap& map, const Eigen
                        goal_tolerance_m, goal_W.x(), goal_W.y()) +
                 "; there: " + describe(r.reason, map.max_step_height_m());
     return r;
-  }
-  if (!map.standable(start_W.x(), start_W.y(), start_W.z())) {
-    const auto moved = options.start_search_radius_m > 0.0
-                           ? map.nearest_standable(start_W, options.start_search_radius_m)
-                           : std::nullopt;
-    if (!moved) {
-      r.status = ConnectivityStatus::kStartBlocked;
-      r.reason = map.reason(start_W.x(), start_W.y(), start_W.z());
-      r.message = format("the start pose (%.2f, %.2f, %.2f rad) is not standable", start_W.x(),
-                         start_W.y(), start_W.z()) +
-                  ": " + describe(r.reason, map.max_step_height_m());
-      return r;
-    }
-    r.start_W = *moved;
-    r.start_replaced = true;
   }
   const auto c = map.cell_of(r.start_W.x(), r.start_W.y());
   const bool reached = flood.run(map.index(c->x(), c->y(), map.bin_of_yaw(r.start_W.z())));

@@ -56,7 +56,9 @@ struct ConnectivityResult {
 /// allowed when the target is standable and no foot's support height changes
 /// by more than the robot's max_step_height_m (inclusive, 1e-6 m tolerance).
 /// The goal is reached at any yaw in a cell whose centre lies within
-/// `goal_tolerance_m` of `goal_W`, or in the cell under the goal.
+/// `goal_tolerance_m` of `goal_W`, or in the cell under the goal. The start
+/// is checked (and re-placed) first, then the goal, then the flood fill runs;
+/// it stops at the first goal pose. O(poses reached); allocates one byte per pose.
 /// @throws Error when a pose, the goal or the tolerance is not finite, the
 /// tolerance or the search radius is negative, or the map is empty.
 ConnectivityResult check_connectivity(const BodyFeasibilityMap& map, const Eigen::Vector3d& start_W,
