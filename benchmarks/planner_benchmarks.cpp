@@ -1,13 +1,18 @@
 // The footstep planner: a 10 m plan on rough terrain (difficulty 0.5),
 // traversability grid and OMPL body path included.
 // Run: footfall_microbench --benchmark_filter=Plan --benchmark_repetitions=5
+// Also the body feasibility map and connectivity check on a 5 m × 3 m map:
+// footfall_microbench --benchmark_filter='BodyFeas|Connectivity' --benchmark_repetitions=5
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <string>
 
+#include "footfall/planners/body_feasibility.hpp"
+#include "footfall/planners/connectivity.hpp"
 #include "footfall/planners/footstep_planner.hpp"
 #include "footfall/terrain/generators.hpp"
 #include "footfall/terrain/terrain.hpp"
@@ -103,6 +108,64 @@ BENCHMARK(BM_BodyPath)
     ->ArgsProduct({{0, 1, 2, 3}, {0, 1}, {50, 250}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(20);
+
+/// A flat 5 m × 3 m map at 2 cm for the robot (`medium` != 0: the medium
+/// preset, else small), optionally with a wall of twice its step height across
+/// x ∈ [2.4, 2.7) that disconnects x = 1 from x = 4.2.
+const FootholdMap& feasibility_map(int medium, int blocked) {
+  static const auto make = [](int m, int b) {
+    const RobotModel robot = robot_preset(m != 0 ? "medium" : "small");
+    HeightGrid g;
+    g.geometry.origin_W = {0.0, -1.5};
+    g.geometry.cell_m = 0.02;
+    g.geometry.nx = 250;
+    g.geometry.ny = 150;
+    g.height_m.assign(g.geometry.cell_count(), 0.0F);
+    for (int j = 0; j < g.geometry.ny && b != 0; ++j)
+      for (int i = 0; i < g.geometry.nx; ++i) {
+        const double x = g.geometry.centre_W(i, j).x();
+        if (x >= 2.4 && x < 2.7) g.at(i, j) = static_cast<float>(2.0 * robot.max_step_height_m);
+      }
+    return FootholdMap::from_heights(g);
+  };
+  static const FootholdMap maps[2][2] = {{make(0, 0), make(0, 1)}, {make(1, 0), make(1, 1)}};
+  return maps[medium != 0][blocked != 0];
+}
+
+/// Building the body-pose grid (5 m × 3 m, 8 cm cells, 16 yaw bins).
+void BM_BodyFeasibilityBuild(benchmark::State& state) {
+  const RobotModel robot = robot_preset(state.range(0) != 0 ? "medium" : "small");
+  const FootholdMap& map =
+      feasibility_map(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  for (auto _ : state) {
+    const planners::BodyFeasibilityMap m = planners::BodyFeasibilityMap::build(map, robot);
+    benchmark::DoNotOptimize(m.bytes());
+  }
+  state.SetLabel(robot.name);
+}
+BENCHMARK(BM_BodyFeasibilityBuild)
+    ->ArgNames({"medium", "blocked"})
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->Unit(benchmark::kMillisecond);
+
+/// The connectivity flood fill from (1, 0) to (4.2, 0): across the flat map
+/// (stops at the goal) or up to the wall (visits everything reachable).
+void BM_Connectivity(benchmark::State& state) {
+  const RobotModel robot = robot_preset(state.range(0) != 0 ? "medium" : "small");
+  const planners::BodyFeasibilityMap m = planners::BodyFeasibilityMap::build(
+      feasibility_map(static_cast<int>(state.range(0)), static_cast<int>(state.range(1))), robot);
+  planners::ConnectivityResult r;
+  for (auto _ : state) {
+    r = planners::check_connectivity(m, {1.0, 0.0, 0.0}, {4.2, 0.0}, 0.1);
+    benchmark::DoNotOptimize(r.reached_poses);
+  }
+  state.counters["reached_poses"] = static_cast<double>(r.reached_poses);
+  state.SetLabel(robot.name + " " + std::string(planners::to_string(r.status)));
+}
+BENCHMARK(BM_Connectivity)
+    ->ArgNames({"medium", "blocked"})
+    ->ArgsProduct({{0, 1}, {0, 1}})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace footfall
