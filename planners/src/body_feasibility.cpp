@@ -54,6 +54,9 @@ void BodyFeasibilityOptions::validate() const {
   if (!(reach_fraction > 0.0 && reach_fraction <= 1.0))
     throw Error("body feasibility options: reach_fraction must be in (0, 1], got " +
                 std::to_string(reach_fraction));
+  if (!(max_tilt_rad >= 0.0 && max_tilt_rad < 1.5))
+    throw Error("body feasibility options: max_tilt_rad must be in [0, 1.5), got " +
+                std::to_string(max_tilt_rad));
   check_weight(density_weight, "density_weight");
   check_weight(slope_weight, "slope_weight");
   check_weight(height_weight, "height_weight");
@@ -83,15 +86,16 @@ class BodyFeasibilityBuilder {
     m.leg_height_m_ = {region.height_min_m, region.height_max_m};
     const detail::FootWindows windows(map, k);
     m.poses_.reserve(m.geometry_.cell_count() * static_cast<std::size_t>(m.yaw_bins_));
+    std::array<Eigen::Vector2d, 4> hips_B;
+    for (Leg leg : kLegs) hips_B[index(leg)] = robot.hip_B(leg);
     std::vector<std::array<Eigen::Vector2d, 4>> hips(m.yaw_bins_);  // per bin, world axes
     for (int b = 0; b < m.yaw_bins_; ++b)
-      for (Leg leg : kLegs)
-        hips[b][index(leg)] = Eigen::Rotation2Dd(m.yaw_of_bin(b)) * robot.hip_B(leg);
+      for (int l = 0; l < 4; ++l) hips[b][l] = Eigen::Rotation2Dd(m.yaw_of_bin(b)) * hips_B[l];
     // In index order (x fastest, yaw innermost), so the poses are appended.
     for (int j = 0; j < m.geometry_.ny; ++j)
       for (int i = 0; i < m.geometry_.nx; ++i)
         for (int b = 0; b < m.yaw_bins_; ++b)
-          m.poses_.push_back(evaluate(m, windows, m.geometry_.centre_W(i, j), hips[b], o));
+          m.poses_.push_back(evaluate(m, windows, m.geometry_.centre_W(i, j), hips[b], hips_B, o));
     return m;
   }
 
@@ -125,14 +129,14 @@ class BodyFeasibilityBuilder {
                                            const detail::FootWindows& windows,
                                            const Eigen::Vector2d& centre_W,
                                            const std::array<Eigen::Vector2d, 4>& hips,
+                                           const std::array<Eigen::Vector2d, 4>& hips_B,
                                            const BodyFeasibilityOptions& o) {
     constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
     BodyFeasibilityMap::Pose pose{{kNaN, kNaN, kNaN, kNaN},
                                   std::numeric_limits<float>::infinity(),
                                   BodyPoseReason::kStandable};
     double density = 0.0, slope = 0.0;
-    float top = -std::numeric_limits<float>::infinity(), bottom = -top;  // supports
-    float lowest = bottom;                                               // any foothold
+    float top = -std::numeric_limits<float>::infinity(), lowest = -top;  // any foothold
     bool empty = false;
     for (int l = 0; l < 4; ++l) {
       detail::FootWindows::Stats s;
@@ -148,16 +152,18 @@ class BodyFeasibilityBuilder {
       density += s.density;
       slope += s.slope_rad;
       top = std::max(top, s.max_m);
-      bottom = std::min(bottom, s.max_m);
       lowest = std::min(lowest, s.min_m);
     }
     if (empty) {
       pose.reason = BodyPoseReason::kNoFootholds;
       return pose;
     }
-    // One body height must put every support within the legs' height range.
+    // One body plane (tilted within the limit) must put every support within
+    // the legs' height range below its hip.
     const double span_m = m.leg_height_m_.y() - m.leg_height_m_.x();
-    if (top - bottom > span_m + kHeightTolerance_m) {
+    const double spread_m =
+        detail::residual_spread_m(pose.support_m, hips_B, std::tan(o.max_tilt_rad));
+    if (spread_m > span_m + kHeightTolerance_m) {
       pose.reason = BodyPoseReason::kStepTooHigh;
       return pose;
     }

@@ -107,6 +107,27 @@ LegRegion leg_region(const RobotModel& robot, double reach_fraction) {
   return r;
 }
 
+double residual_spread_m(const std::array<float, 4>& support_m,
+                         const std::array<Eigen::Vector2d, 4>& hips_B, double max_tan) {
+  // Symmetric hips: Σx = Σy = Σxy = 0, so the slopes separate.
+  double sx = 0.0, sy = 0.0, xx = 0.0, yy = 0.0;
+  for (int l = 0; l < 4; ++l) {
+    sx += support_m[l] * hips_B[l].x();
+    sy += support_m[l] * hips_B[l].y();
+    xx += hips_B[l].x() * hips_B[l].x();
+    yy += hips_B[l].y() * hips_B[l].y();
+  }
+  const double pitch = std::clamp(sx / xx, -max_tan, max_tan);
+  const double roll = std::clamp(sy / yy, -max_tan, max_tan);
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (int l = 0; l < 4; ++l) {
+    const double r = support_m[l] - pitch * hips_B[l].x() - roll * hips_B[l].y();
+    lo = std::min(lo, r);
+    hi = std::max(hi, r);
+  }
+  return hi - lo;
+}
+
 double FootWindows::bytes_needed(const GridGeometry& geo, int k) {
   const double cells = (geo.nx + 2.0 * k + 1.0) * (geo.ny + 2.0 * k + 1.0);
   // Two float extreme grids, a count and a slope summed-area table, scratch lines.

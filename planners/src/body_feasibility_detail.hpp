@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -27,6 +28,13 @@ struct LegRegion {
 /// square; then the heights reachable at its centre and corners.
 /// @throws Error when the nominal stance itself is out of reach.
 LegRegion leg_region(const RobotModel& robot, double reach_fraction);
+
+/// The spread of the legs' support heights [m] (kLegs order; hips at
+/// `hips_B`, symmetric about the body centre) left after the body plane
+/// tilts to follow them: the least-squares pitch and roll slopes, each
+/// clamped to ±max_tan, then the range of the residuals.
+double residual_spread_m(const std::array<float, 4>& support_m,
+                         const std::array<Eigen::Vector2d, 4>& hips_B, double max_tan);
 
 /// Statistics of the valid footholds inside a (2k+1)² window centred on each
 /// foothold cell, for centres up to k cells off the map (a padded grid).

@@ -83,21 +83,26 @@ TEST_P(BodyFeasibilityTest, AGapUnderTheBodyHasNoFootholds) {
 }
 
 TEST_P(BodyFeasibilityTest, FeetTooFarApartInHeightDoNotFit) {
-  // A platform higher than the legs' height range: the front legs on it and
-  // the hind legs below cannot share one body height.
+  // A platform from x = 2.5: at x = 2.5 the front legs stand on it and the
+  // hind legs below. The body pitches up to max_tilt_rad to follow; what is
+  // left must fit the legs' height range.
   const BodyFeasibilityMap probe = build(flat_5_by_3());
-  const double span = probe.leg_height_range_m().y() - probe.leg_height_range_m().x();
-  ASSERT_GT(span, robot_.max_step_height_m);
+  const BodyFeasibilityOptions o;
+  const double fits = probe.leg_height_range_m().y() - probe.leg_height_range_m().x() +
+                      robot_.body_length_m * std::tan(o.max_tilt_rad);
   HeightGrid g = flat_5_by_3();
-  testing::band_x(g, 2.5, 5.0, static_cast<float>(span + 0.05));
+  testing::band_x(g, 2.5, 5.0, static_cast<float>(fits + 0.02));
   const BodyFeasibilityMap m = build(g);
   EXPECT_EQ(m.reason(2.5, 0.0, 0.0), BodyPoseReason::kStepTooHigh);
   EXPECT_TRUE(m.standable(1.5, 0.0, 0.0));
   EXPECT_TRUE(m.standable(3.5, 0.0, 0.0));
-  // Just within the range, the same straddle fits.
+  // Just below, the same straddle fits; with a level body it does not.
   HeightGrid low = flat_5_by_3();
-  testing::band_x(low, 2.5, 5.0, static_cast<float>(span - 0.01));
+  testing::band_x(low, 2.5, 5.0, static_cast<float>(fits - 0.02));
   EXPECT_TRUE(build(low).standable(2.5, 0.0, 0.0));
+  BodyFeasibilityOptions level;
+  level.max_tilt_rad = 0.0;
+  EXPECT_EQ(build(low, level).reason(2.5, 0.0, 0.0), BodyPoseReason::kStepTooHigh);
 }
 
 TEST_P(BodyFeasibilityTest, NearestStandablePoseMovesAStartOffASmallHole) {
@@ -179,6 +184,8 @@ TEST(BodyFeasibility, InvalidOptionsThrowNamingTheField) {
   expect_names([](auto& o) { o.yaw_bins = 0; }, "yaw_bins");
   expect_names([](auto& o) { o.reach_fraction = 0.0; }, "reach_fraction");
   expect_names([](auto& o) { o.reach_fraction = 1.5; }, "reach_fraction");
+  expect_names([](auto& o) { o.max_tilt_rad = -0.1; }, "max_tilt_rad");
+  expect_names([](auto& o) { o.max_tilt_rad = 2.0; }, "max_tilt_rad");
   expect_names([](auto& o) { o.density_weight = -1.0; }, "density_weight");
   expect_names([](auto& o) { o.slope_weight = std::numeric_limits<double>::infinity(); },
                "slope_weight");

@@ -25,7 +25,8 @@ namespace footfall::planners {
 enum class BodyPoseReason : std::uint8_t {
   kStandable,    ///< "standable"
   kNoFootholds,  ///< "no_footholds": a leg's region has no valid foothold (a gap)
-  kStepTooHigh,  ///< "step_too_high": the feet's heights do not fit the legs' reach
+  kStepTooHigh,  ///< "step_too_high": the feet's heights do not fit the legs' reach,
+                 ///< even with the body tilted within the limit
   kOffMap,       ///< "off_map": the pose or a leg's whole region is off the map
 };
 std::string_view to_string(BodyPoseReason reason);
@@ -42,9 +43,13 @@ struct BodyFeasibilityOptions {
   int yaw_bins{16};  ///< yaw bins over [0, 2π); bin b is centred on yaw b·2π/yaw_bins
   /// Radius of a foot's region, as a fraction of the leg's horizontal reach at
   /// the nominal height. The region is the world-axis square inscribed in that
-  /// disc around the hip's ground projection; its width is how wide a gap one
-  /// foot can step over.
-  double reach_fraction{0.5};
+  /// disc around the hip's ground projection; its width is about how wide a
+  /// gap one foot can step over. The legs' height range is what they reach
+  /// over the whole disc, so a larger fraction narrows it.
+  double reach_fraction{0.8};
+  /// Largest body pitch and roll [rad] (each) when the body follows the feet's
+  /// heights (stairs, slopes): ≈ 20°.
+  double max_tilt_rad{0.35};
   double density_weight{1.0};  ///< cost per unit of missing foothold fraction under the legs
   double slope_weight{1.0};    ///< cost per radian of mean foothold slope under the legs
   double height_weight{0.5};   ///< cost per max_step_height_m of height spread under the legs
