@@ -46,7 +46,7 @@ gtest_discover_tests(footfall_terrain_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(footfall_planners_tests planners/ompl_info_test.cpp planners/footstep_planner_test.cpp
                planners/body_feasibility_test.cpp planners/connectivity_test.cpp)
-target_link_libraries(footfall_planners_tests PRIVATE footfall::planners GTest::gtest_main
+target_link_libraries(footfall_planners_tests PRIVATE footfall::planners footfall::terrain GTest::gtest_main
                       footfall_warnings)
 gtest_discover_tests(footfall_planners_tests DISCOVERY_TIMEOUT 60)
 

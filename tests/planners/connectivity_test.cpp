@@ -10,6 +10,7 @@
 
 #include "feasibility_terrain.hpp"
 #include "footfall/error.hpp"
+#include "footfall/terrain/generators.hpp"
 
 namespace footfall::planners {
 namespace {
@@ -150,6 +151,25 @@ TEST_P(ConnectivityTest, ThreadsSharingTheMapGetTheSameAnswer) {
     EXPECT_EQ(r.message, first.message);
     EXPECT_EQ(r.reached_poses, first.reached_poses);
   }
+}
+
+TEST_P(ConnectivityTest, GeneratedTerrainsAreNotRefused) {
+  // The check is a refusal: it must not refuse the generated kinds the step
+  // loop walks (the default suite's gaps, stairs, blocks, ... up to
+  // difficulty 1), scaled with the robot.
+  for (std::string_view kind : terrain::terrain_kind_names())
+    for (double difficulty : {0.0, 0.3, 0.6, 1.0}) {
+      terrain::GeneratorOptions g;
+      g.kind = terrain::terrain_kind_from_string(kind);
+      g.difficulty = difficulty;
+      g.scale = robot_.name == "medium" ? 2.0 : 1.0;
+      const FootholdMap map = FootholdMap::from_heights(terrain::generate_heights(g));
+      const BodyFeasibilityMap m = BodyFeasibilityMap::build(map, robot_);
+      const double end_x = map.geometry().max_W().x() - 0.4 * g.scale;
+      const ConnectivityResult r =
+          check_connectivity(m, {0.4 * g.scale, 0.0, 0.0}, {end_x, 0.0}, 0.2);
+      EXPECT_TRUE(r.connected()) << kind << " at " << difficulty << ": " << r.message;
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Connectivity, ConnectivityTest, ::testing::Values("small", "medium"));
