@@ -84,18 +84,21 @@ class BodyFeasibilityBuilder {
     m.max_step_m_ = robot.max_step_height_m;
     m.yaw_radius_m_ = 0.5 * std::hypot(robot.body_length_m, robot.body_width_m);
     m.leg_height_m_ = {region.height_min_m, region.height_max_m};
-    const detail::FootWindows windows(map, k);
+    detail::FootWindows windows(map, k);
     m.poses_.reserve(m.geometry_.cell_count() * static_cast<std::size_t>(m.yaw_bins_));
     std::array<Eigen::Vector2d, 4> hips_B;
     for (Leg leg : kLegs) hips_B[index(leg)] = robot.hip_B(leg);
-    std::vector<std::array<Eigen::Vector2d, 4>> hips(m.yaw_bins_);  // per bin, world axes
+    m.hips_W_.resize(m.yaw_bins_);
     for (int b = 0; b < m.yaw_bins_; ++b)
-      for (int l = 0; l < 4; ++l) hips[b][l] = Eigen::Rotation2Dd(m.yaw_of_bin(b)) * hips_B[l];
+      for (int l = 0; l < 4; ++l) m.hips_W_[b][l] = Eigen::Rotation2Dd(m.yaw_of_bin(b)) * hips_B[l];
     // In index order (x fastest, yaw innermost), so the poses are appended.
     for (int j = 0; j < m.geometry_.ny; ++j)
       for (int i = 0; i < m.geometry_.nx; ++i)
         for (int b = 0; b < m.yaw_bins_; ++b)
-          m.poses_.push_back(evaluate(m, windows, m.geometry_.centre_W(i, j), hips[b], hips_B, o));
+          m.poses_.push_back(
+              evaluate(m, windows, m.geometry_.centre_W(i, j), m.hips_W_[b], hips_B, o));
+    m.support_ = {windows.origin_W(), windows.inv_cell(), windows.nx(), windows.ny(),
+                  windows.take_max()};
     return m;
   }
 
@@ -132,9 +135,9 @@ class BodyFeasibilityBuilder {
                                            const std::array<Eigen::Vector2d, 4>& hips_B,
                                            const BodyFeasibilityOptions& o) {
     constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
-    BodyFeasibilityMap::Pose pose{{kNaN, kNaN, kNaN, kNaN},
-                                  std::numeric_limits<float>::infinity(),
+    BodyFeasibilityMap::Pose pose{std::numeric_limits<float>::infinity(),
                                   BodyPoseReason::kStandable};
+    std::array<float, 4> support_m{kNaN, kNaN, kNaN, kNaN};
     double density = 0.0, slope = 0.0;
     float top = -std::numeric_limits<float>::infinity(), lowest = -top;  // any foothold
     bool empty = false;
@@ -144,7 +147,7 @@ class BodyFeasibilityBuilder {
         pose.reason = BodyPoseReason::kOffMap;
         return pose;
       }
-      pose.support_m[l] = s.max_m;
+      support_m[l] = s.max_m;
       if (std::isnan(s.max_m)) {
         empty = true;
         continue;
@@ -161,8 +164,7 @@ class BodyFeasibilityBuilder {
     // One body plane (tilted within the limit) must put every support within
     // the legs' height range below its hip.
     const double span_m = m.leg_height_m_.y() - m.leg_height_m_.x();
-    const double spread_m =
-        detail::residual_spread_m(pose.support_m, hips_B, std::tan(o.max_tilt_rad));
+    const double spread_m = detail::residual_spread_m(support_m, hips_B, std::tan(o.max_tilt_rad));
     if (spread_m > span_m + kHeightTolerance_m) {
       pose.reason = BodyPoseReason::kStepTooHigh;
       return pose;

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 #include "footfall/model/foothold_map.hpp"
@@ -53,6 +54,13 @@ class FootWindows {
 
   /// The window around the foothold cell under p_W; false (and `out`
   /// untouched) when the window lies wholly off the map.
+  /// Moves the window maxima out (at() must not be called afterwards).
+  std::vector<float> take_max() { return std::move(hi_); }
+  const Eigen::Vector2d& origin_W() const { return origin_W_; }
+  double inv_cell() const { return inv_cell_; }
+  int nx() const { return px_; }
+  int ny() const { return py_; }
+
   bool at(const Eigen::Vector2d& p_W, Stats& out) const {
     const double u = (p_W.x() - origin_W_.x()) * inv_cell_;
     const double v = (p_W.y() - origin_W_.y()) * inv_cell_;

@@ -13,6 +13,24 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 }  // namespace
 
+float BodyFeasibilityMap::SupportGrid::at(const Eigen::Vector2d& p_W) const {
+  const double u = (p_W.x() - origin_W.x()) * inv_cell;
+  const double v = (p_W.y() - origin_W.y()) * inv_cell;
+  if (!(u >= 0.0 && v >= 0.0 && u < nx && v < ny)) return std::numeric_limits<float>::quiet_NaN();
+  return heights_m[static_cast<std::size_t>(v) * static_cast<std::size_t>(nx) +
+                   static_cast<std::size_t>(u)];
+}
+
+std::array<float, 4> BodyFeasibilityMap::support_m_at(std::size_t k) const {
+  const std::size_t c = k / static_cast<std::size_t>(yaw_bins_);
+  const int b = static_cast<int>(k % static_cast<std::size_t>(yaw_bins_));
+  const Eigen::Vector2d centre_W =
+      geometry_.centre_W(static_cast<int>(c % geometry_.nx), static_cast<int>(c / geometry_.nx));
+  std::array<float, 4> s;
+  for (int l = 0; l < 4; ++l) s[l] = support_.at(centre_W + hips_W_[b][l]);
+  return s;
+}
+
 double BodyFeasibilityMap::yaw_of_bin(int b) const { return wrap_angle(2.0 * kPi * b / yaw_bins_); }
 
 int BodyFeasibilityMap::bin_of_yaw(double yaw_rad) const {

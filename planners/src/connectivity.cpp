@@ -69,11 +69,11 @@ class Flood {
     return {static_cast<int>(c % g_.nx), static_cast<int>(c / g_.nx), b};
   }
 
-  /// kStandable when the move from pose `from` to pose `to` is allowed, else why not.
-  BodyPoseReason move(std::size_t from, std::size_t to) const {
+  /// kStandable when the move from a pose with supports `a` to pose `to` is
+  /// allowed, else why not.
+  BodyPoseReason move(const std::array<float, 4>& a, std::size_t to) const {
     if (!map_.standable_at(to)) return map_.reason_at(to);
-    const auto& a = map_.support_m_at(from);
-    const auto& b = map_.support_m_at(to);
+    const std::array<float, 4> b = map_.support_m_at(to);
     for (int l = 0; l < 4; ++l)
       if (std::abs(b[l] - a[l]) > map_.max_step_height_m() + kHeightTolerance_m)
         return BodyPoseReason::kStepTooHigh;
@@ -96,10 +96,11 @@ class Flood {
         closest_ = k;
       }
       if (in_goal(p.x(), p.y())) return true;
+      const std::array<float, 4> support = map_.support_m_at(k);
       const auto visit = [&](int i, int j, int b) {
         if (!on_grid(i, j)) return;
         const std::size_t t = map_.index(i, j, b);
-        if (seen[t] || move(k, t) != BodyPoseReason::kStandable) return;
+        if (seen[t] || move(support, t) != BodyPoseReason::kStandable) return;
         seen[t] = 1;
         reached_.push_back(t);
       };
@@ -120,6 +121,7 @@ class Flood {
       const Eigen::Vector3i p = decode(k);
       const double d = distance(p.x(), p.y());
       if (d > closest_d_ + g_.cell_m) continue;
+      const std::array<float, 4> support = map_.support_m_at(k);
       for (const auto& m : kMoves) {
         const int i = p.x() + m[0], j = p.y() + m[1];
         if (distance(i, j) >= d) continue;  // not toward the goal
@@ -128,7 +130,7 @@ class Flood {
           continue;
         }
         const std::size_t t = map_.index(i, j, p.z());
-        if (!seen[t]) ++counts[static_cast<int>(move(k, t))];
+        if (!seen[t]) ++counts[static_cast<int>(move(support, t))];
       }
     }
     return dominant(counts);

@@ -99,7 +99,10 @@ class BodyFeasibilityMap {
   Eigen::Vector2d leg_height_range_m() const { return leg_height_m_; }
   double max_step_height_m() const { return max_step_m_; }
   double yaw_radius_m() const { return yaw_radius_m_; }  ///< metres a pose "costs" per radian
-  std::size_t bytes() const { return poses_.size() * sizeof(Pose); }
+  /// Bytes held: the poses and the support-height grid.
+  std::size_t bytes() const {
+    return poses_.size() * sizeof(Pose) + support_.heights_m.size() * sizeof(float);
+  }
 
   // ---- queries by index (no bounds checks: 0 ≤ i < nx, 0 ≤ j < ny, 0 ≤ b < yaw_bins)
   std::size_t index(int i, int j, int b) const {
@@ -109,14 +112,22 @@ class BodyFeasibilityMap {
   bool standable_at(std::size_t k) const { return poses_[k].reason == BodyPoseReason::kStandable; }
   double cost_at(std::size_t k) const { return poses_[k].cost; }
   /// Per leg (in kLegs order) the height the foot stands at: the highest
-  /// valid foothold in its region [m] (NaN where there is none).
-  const std::array<float, 4>& support_m_at(std::size_t k) const { return poses_[k].support_m; }
+  /// valid foothold in its region [m] (NaN where there is none). Four lookups.
+  std::array<float, 4> support_m_at(std::size_t k) const;
 
  private:
   struct Pose {
-    std::array<float, 4> support_m;
     float cost;
     BodyPoseReason reason;
+  };
+  /// The highest valid foothold in the foot region centred on each foothold
+  /// cell, on the foothold grid padded by the region's half-width [m].
+  struct SupportGrid {
+    Eigen::Vector2d origin_W{Eigen::Vector2d::Zero()};
+    double inv_cell{0.0};
+    int nx{0}, ny{0};
+    std::vector<float> heights_m;
+    float at(const Eigen::Vector2d& p_W) const;  ///< NaN off the grid
   };
   std::optional<std::size_t> index_of(double x_m, double y_m, double yaw_rad) const;
 
@@ -125,6 +136,8 @@ class BodyFeasibilityMap {
   double foot_half_m_{0.0}, max_step_m_{0.0}, yaw_radius_m_{0.0};
   Eigen::Vector2d leg_height_m_{Eigen::Vector2d::Zero()};
   std::vector<Pose> poses_;
+  SupportGrid support_;
+  std::vector<std::array<Eigen::Vector2d, 4>> hips_W_;  ///< per yaw bin, from the body centre
 
   friend class BodyFeasibilityBuilder;
 };
