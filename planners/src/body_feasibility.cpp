@@ -134,44 +134,36 @@ class BodyFeasibilityBuilder {
                                            const std::array<Eigen::Vector2d, 4>& hips,
                                            const std::array<Eigen::Vector2d, 4>& hips_B,
                                            const BodyFeasibilityOptions& o) {
-    constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
     BodyFeasibilityMap::Pose pose{std::numeric_limits<float>::infinity(),
                                   BodyPoseReason::kStandable};
-    std::array<float, 4> support_m{kNaN, kNaN, kNaN, kNaN};
-    double density = 0.0, slope = 0.0;
-    float top = -std::numeric_limits<float>::infinity(), lowest = -top;  // any foothold
-    bool empty = false;
-    for (int l = 0; l < 4; ++l) {
-      detail::FootWindows::Stats s;
-      if (!windows.at(centre_W + hips[l], s)) {
+    std::array<detail::FootWindows::Stats, 4> legs;
+    for (int l = 0; l < 4; ++l)
+      if (!windows.at(centre_W + hips[l], legs[l])) {
         pose.reason = BodyPoseReason::kOffMap;
         return pose;
       }
-      support_m[l] = s.max_m;
-      if (std::isnan(s.max_m)) {
-        empty = true;
-        continue;
+    std::array<float, 4> support_m;
+    double density = 0.0, slope_rad = 0.0, range_m = 0.0;
+    for (int l = 0; l < 4; ++l) {
+      if (std::isnan(legs[l].max_m)) {
+        pose.reason = BodyPoseReason::kNoFootholds;
+        return pose;
       }
-      density += s.density;
-      slope += s.slope_rad;
-      top = std::max(top, s.max_m);
-      lowest = std::min(lowest, s.min_m);
-    }
-    if (empty) {
-      pose.reason = BodyPoseReason::kNoFootholds;
-      return pose;
+      support_m[l] = legs[l].max_m;
+      density += 0.25 * legs[l].density;
+      slope_rad += 0.25 * legs[l].slope_rad;
+      range_m += 0.25 * (legs[l].max_m - legs[l].min_m);
     }
     // One body plane (tilted within the limit) must put every support within
     // the legs' height range below its hip.
-    const double span_m = m.leg_height_m_.y() - m.leg_height_m_.x();
     const double spread_m = detail::residual_spread_m(support_m, hips_B, std::tan(o.max_tilt_rad));
-    if (spread_m > span_m + kHeightTolerance_m) {
+    if (spread_m > m.leg_height_m_.y() - m.leg_height_m_.x() + kHeightTolerance_m) {
       pose.reason = BodyPoseReason::kStepTooHigh;
       return pose;
     }
-    pose.cost = static_cast<float>(1.0 + o.density_weight * (1.0 - density / 4.0) +
-                                   o.slope_weight * slope / 4.0 +
-                                   o.height_weight * (top - lowest) / m.max_step_m_);
+    pose.cost =
+        static_cast<float>(1.0 + o.density_weight * (1.0 - density) + o.slope_weight * slope_rad +
+                           o.height_weight * (spread_m + range_m) / m.max_step_m_);
     return pose;
   }
 };

@@ -5,6 +5,14 @@
 /// heights the legs can reach together, and how good the stance is (a cost
 /// ≥ 1). Built once from a foothold map; immutable and const afterwards, so
 /// many threads may share it. Queries are O(1).
+///
+/// The model, per pose and leg: the foot's region is a world-axis square
+/// around the hip's ground projection (BodyFeasibilityOptions::reach_fraction);
+/// the leg's support height is the highest valid foothold in it. The pose is
+/// standable when every region holds a valid foothold and the supports fit
+/// the legs' hip-to-foot height range once the body pitches and rolls (up to
+/// max_tilt_rad) to follow them. A body resting its feet lower in a region is
+/// not modelled: the highest foothold is what a step onto that region climbs.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -52,7 +60,9 @@ struct BodyFeasibilityOptions {
   double max_tilt_rad{0.35};
   double density_weight{1.0};  ///< cost per unit of missing foothold fraction under the legs
   double slope_weight{1.0};    ///< cost per radian of mean foothold slope under the legs
-  double height_weight{0.5};   ///< cost per max_step_height_m of height spread under the legs
+  /// Cost per max_step_height_m of unevenness: the feet's height spread the
+  /// body's tilt leaves, plus the mean height range inside the foot regions.
+  double height_weight{0.5};
   std::size_t max_bytes{std::size_t{256} << 20};  ///< refuse bigger grids before allocating
 
   /// @throws Error naming the field that is out of range.
