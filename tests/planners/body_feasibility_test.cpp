@@ -14,7 +14,7 @@
 namespace footfall::planners {
 namespace {
 
-using testing::flat_5_by_3;
+using test_terrain::flat_5_by_3;
 
 class BodyFeasibilityTest : public ::testing::TestWithParam<const char*> {
  protected:
@@ -59,8 +59,8 @@ TEST_P(BodyFeasibilityTest, SparseAndUnevenFootholdsCostMore) {
   const auto lattice = [](const Eigen::Vector2d& p) {
     return std::fmod(p.x(), 0.1) < 0.03 && std::fmod(p.y() + 1.5, 0.1) < 0.03;
   };
-  testing::paint(holes, lattice, testing::kNoSupport);
-  testing::paint(bumps, lattice, static_cast<float>(0.5 * robot_.max_step_height_m));
+  test_terrain::paint(holes, lattice, test_terrain::kNoSupport);
+  test_terrain::paint(bumps, lattice, static_cast<float>(0.5 * robot_.max_step_height_m));
   const BodyFeasibilityMap flat = build(flat_5_by_3()), sparse = build(holes),
                            uneven = build(bumps);
   for (double yaw : {0.0, 0.7, 2.0}) {
@@ -73,7 +73,7 @@ TEST_P(BodyFeasibilityTest, SparseAndUnevenFootholdsCostMore) {
 
 TEST_P(BodyFeasibilityTest, AGapUnderTheBodyHasNoFootholds) {
   HeightGrid g = flat_5_by_3();
-  testing::band_x(g, 2.0, 2.0 + 2.0 * robot_.leg_length_m(), testing::kNoSupport);
+  test_terrain::band_x(g, 2.0, 2.0 + 2.0 * robot_.leg_length_m(), test_terrain::kNoSupport);
   const BodyFeasibilityMap m = build(g);
   const double mid = 2.0 + robot_.leg_length_m();
   EXPECT_EQ(m.reason(mid, 0.0, 0.0), BodyPoseReason::kNoFootholds);
@@ -91,14 +91,14 @@ TEST_P(BodyFeasibilityTest, FeetTooFarApartInHeightDoNotFit) {
   const double fits = probe.leg_height_range_m().y() - probe.leg_height_range_m().x() +
                       robot_.body_length_m * std::tan(o.max_tilt_rad);
   HeightGrid g = flat_5_by_3();
-  testing::band_x(g, 2.5, 5.0, static_cast<float>(fits + 0.02));
+  test_terrain::band_x(g, 2.5, 5.0, static_cast<float>(fits + 0.02));
   const BodyFeasibilityMap m = build(g);
   EXPECT_EQ(m.reason(2.5, 0.0, 0.0), BodyPoseReason::kStepTooHigh);
   EXPECT_TRUE(m.standable(1.5, 0.0, 0.0));
   EXPECT_TRUE(m.standable(3.5, 0.0, 0.0));
   // Just below, the same straddle fits; with a level body it does not.
   HeightGrid low = flat_5_by_3();
-  testing::band_x(low, 2.5, 5.0, static_cast<float>(fits - 0.02));
+  test_terrain::band_x(low, 2.5, 5.0, static_cast<float>(fits - 0.02));
   EXPECT_TRUE(build(low).standable(2.5, 0.0, 0.0));
   BodyFeasibilityOptions level;
   level.max_tilt_rad = 0.0;
@@ -111,7 +111,7 @@ TEST_P(BodyFeasibilityTest, NearestStandablePoseMovesAStartOffASmallHole) {
   const Eigen::Vector3d start(1.5, 0.0, 0.0);
   const Eigen::Vector2d hip = start.head<2>() + robot_.hip_B(Leg::kLF);
   HeightGrid g = flat_5_by_3();
-  testing::hole(g, hip, flat.foot_region_half_m() + 0.04);
+  test_terrain::hole(g, hip, flat.foot_region_half_m() + 0.04);
   const BodyFeasibilityMap m = build(g);
   ASSERT_FALSE(m.standable(start.x(), start.y(), start.z()));
   EXPECT_EQ(m.reason(start.x(), start.y(), start.z()), BodyPoseReason::kNoFootholds);
@@ -145,7 +145,7 @@ TEST_P(BodyFeasibilityTest, ARegionOfInterestLimitsTheGrid) {
 
 TEST_P(BodyFeasibilityTest, ManyThreadsShareOneMap) {
   HeightGrid g = flat_5_by_3();
-  testing::band_x(g, 2.0, 2.3, testing::kNoSupport);
+  test_terrain::band_x(g, 2.0, 2.3, test_terrain::kNoSupport);
   const BodyFeasibilityMap m = build(g);
   std::vector<int> counts(4, 0);
   std::vector<std::thread> threads;

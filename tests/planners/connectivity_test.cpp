@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 #include <thread>
@@ -15,9 +16,9 @@
 namespace footfall::planners {
 namespace {
 
-using testing::band_x;
-using testing::flat_5_by_3;
-using testing::kNoSupport;
+using test_terrain::band_x;
+using test_terrain::flat_5_by_3;
+using test_terrain::kNoSupport;
 
 const Eigen::Vector3d kStart{1.0, 0.0, 0.0};
 const Eigen::Vector2d kGoal{4.2, 0.0};
@@ -60,6 +61,9 @@ TEST_P(ConnectivityTest, AWallOfTwoStepsDisconnectsWithStepTooHighNearTheWall) {
   EXPECT_NEAR(r.closest_distance_m, (kGoal - r.closest_W).norm(), 1e-9);
   EXPECT_NE(r.message.find("goal not connected to the start"), std::string::npos);
   EXPECT_NE(r.message.find("step higher"), std::string::npos) << r.message;
+  char where[64];
+  std::snprintf(where, sizeof(where), "at (%.2f, %.2f)", r.closest_W.x(), r.closest_W.y());
+  EXPECT_NE(r.message.find(where), std::string::npos) << r.message;
 }
 
 TEST_P(ConnectivityTest, AGapTwiceTheLegLengthDisconnectsWithNoFootholds) {
@@ -103,8 +107,8 @@ TEST_P(ConnectivityTest, ANarrowGapIsStraddledAndSteppedOver) {
 TEST_P(ConnectivityTest, SteppingStonesWithinReachConnectAndFarApartDoNot) {
   const double half = foot_half_m();
   HeightGrid near = flat_5_by_3(), far = flat_5_by_3();
-  testing::stepping_stones(near, 1.8, 3.4, half, 1.5 * half);
-  testing::stepping_stones(far, 1.8, 3.4, half, 2.0 * robot_.leg_length_m());
+  test_terrain::stepping_stones(near, 1.8, 3.4, half, 1.5 * half);
+  test_terrain::stepping_stones(far, 1.8, 3.4, half, 2.0 * robot_.leg_length_m());
   const ConnectivityResult a = check(near);
   EXPECT_TRUE(a.connected()) << a.message;
   const ConnectivityResult b = check(far);
@@ -114,7 +118,7 @@ TEST_P(ConnectivityTest, SteppingStonesWithinReachConnectAndFarApartDoNot) {
 
 TEST_P(ConnectivityTest, ABlockedStartIsReportedOrReplacedOntoTheNearestStandablePose) {
   HeightGrid g = flat_5_by_3();
-  testing::hole(g, kStart.head<2>() + robot_.hip_B(Leg::kLF), foot_half_m() + 0.04);
+  test_terrain::hole(g, kStart.head<2>() + robot_.hip_B(Leg::kLF), foot_half_m() + 0.04);
   const BodyFeasibilityMap m = build(g);
   const ConnectivityResult blocked = check_connectivity(m, kStart, kGoal, kTolerance_m);
   ASSERT_EQ(blocked.status, ConnectivityStatus::kStartBlocked) << blocked.message;
@@ -130,7 +134,7 @@ TEST_P(ConnectivityTest, ABlockedStartIsReportedOrReplacedOntoTheNearestStandabl
 
 TEST_P(ConnectivityTest, AGoalInAPitIsBlocked) {
   HeightGrid g = flat_5_by_3();
-  testing::hole(g, kGoal, robot_.leg_length_m() + robot_.body_length_m);
+  test_terrain::hole(g, kGoal, robot_.leg_length_m() + robot_.body_length_m);
   const ConnectivityResult r = check(g);
   ASSERT_EQ(r.status, ConnectivityStatus::kGoalBlocked) << r.message;
   EXPECT_EQ(r.reason, BodyPoseReason::kNoFootholds);

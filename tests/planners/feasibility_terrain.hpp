@@ -10,7 +10,7 @@
 
 #include "footfall/model/foothold_map.hpp"
 
-namespace footfall::planners::testing {
+namespace footfall::planners::test_terrain {
 
 inline constexpr float kNoSupport = std::numeric_limits<float>::quiet_NaN();
 
@@ -60,4 +60,4 @@ inline void stepping_stones(HeightGrid& g, double x0, double x1, double side_m, 
       kNoSupport);
 }
 
-}  // namespace footfall::planners::testing
+}  // namespace footfall::planners::test_terrain
