@@ -86,17 +86,21 @@ class BodyFeasibilityBuilder {
     m.leg_height_m_ = {region.height_min_m, region.height_max_m};
     detail::FootWindows windows(map, k);
     m.poses_.reserve(m.geometry_.cell_count() * static_cast<std::size_t>(m.yaw_bins_));
-    std::array<Eigen::Vector2d, 4> hips_B;
-    for (Leg leg : kLegs) hips_B[index(leg)] = robot.hip_B(leg);
+    Scoring c{{},
+              std::tan(o.max_tilt_rad),
+              region.height_max_m - region.height_min_m,
+              robot.max_step_height_m,
+              o};
+    for (Leg leg : kLegs) c.hips_B[index(leg)] = robot.hip_B(leg);
     m.hips_W_.resize(m.yaw_bins_);
     for (int b = 0; b < m.yaw_bins_; ++b)
-      for (int l = 0; l < 4; ++l) m.hips_W_[b][l] = Eigen::Rotation2Dd(m.yaw_of_bin(b)) * hips_B[l];
+      for (int l = 0; l < 4; ++l)
+        m.hips_W_[b][l] = Eigen::Rotation2Dd(m.yaw_of_bin(b)) * c.hips_B[l];
     // In index order (x fastest, yaw innermost), so the poses are appended.
     for (int j = 0; j < m.geometry_.ny; ++j)
       for (int i = 0; i < m.geometry_.nx; ++i)
         for (int b = 0; b < m.yaw_bins_; ++b)
-          m.poses_.push_back(
-              evaluate(m, windows, m.geometry_.centre_W(i, j), m.hips_W_[b], hips_B, o));
+          m.poses_.push_back(evaluate(windows, m.geometry_.centre_W(i, j), m.hips_W_[b], c));
     m.support_ = {windows.origin_W(), windows.inv_cell(), windows.nx(), windows.ny(),
                   windows.take_max()};
     return m;
@@ -128,12 +132,17 @@ class BodyFeasibilityBuilder {
                   " bytes, over the limit of " + std::to_string(max_bytes) + " bytes (max_bytes)");
   }
 
-  static BodyFeasibilityMap::Pose evaluate(const BodyFeasibilityMap& m,
-                                           const detail::FootWindows& windows,
+  /// What scoring a pose needs, computed once per build.
+  struct Scoring {
+    std::array<Eigen::Vector2d, 4> hips_B;
+    double max_tan, span_m, max_step_m;
+    const BodyFeasibilityOptions& o;
+  };
+
+  static BodyFeasibilityMap::Pose evaluate(const detail::FootWindows& windows,
                                            const Eigen::Vector2d& centre_W,
                                            const std::array<Eigen::Vector2d, 4>& hips,
-                                           const std::array<Eigen::Vector2d, 4>& hips_B,
-                                           const BodyFeasibilityOptions& o) {
+                                           const Scoring& c) {
     BodyFeasibilityMap::Pose pose{std::numeric_limits<float>::infinity(),
                                   BodyPoseReason::kStandable};
     std::array<detail::FootWindows::Stats, 4> legs;
@@ -156,14 +165,14 @@ class BodyFeasibilityBuilder {
     }
     // One body plane (tilted within the limit) must put every support within
     // the legs' height range below its hip.
-    const double spread_m = detail::residual_spread_m(support_m, hips_B, std::tan(o.max_tilt_rad));
-    if (spread_m > m.leg_height_m_.y() - m.leg_height_m_.x() + kHeightTolerance_m) {
+    const double spread_m = detail::residual_spread_m(support_m, c.hips_B, c.max_tan);
+    if (spread_m > c.span_m + kHeightTolerance_m) {
       pose.reason = BodyPoseReason::kStepTooHigh;
       return pose;
     }
-    pose.cost =
-        static_cast<float>(1.0 + o.density_weight * (1.0 - density) + o.slope_weight * slope_rad +
-                           o.height_weight * (spread_m + range_m) / m.max_step_m_);
+    pose.cost = static_cast<float>(1.0 + c.o.density_weight * (1.0 - density) +
+                                   c.o.slope_weight * slope_rad +
+                                   c.o.height_weight * (spread_m + range_m) / c.max_step_m);
     return pose;
   }
 };
