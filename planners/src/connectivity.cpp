@@ -26,12 +26,14 @@ std::string format(const char* fmt, double a, double b, double c) {
   return buf;
 }
 
-std::string describe(BodyPoseReason reason, double max_step_m) {
+/// For people: why a pose (`move` false) or a move onto one (`move` true) fails.
+std::string describe(BodyPoseReason reason, double max_step_m, bool move) {
   switch (reason) {
     case BodyPoseReason::kNoFootholds:
       return "no footholds (a gap)";
     case BodyPoseReason::kStepTooHigh:
-      return format("a step higher than the robot's %.2f m", max_step_m, 0.0, 0.0);
+      return move ? format("a step higher than the robot's %.2f m", max_step_m, 0.0, 0.0)
+                  : "footholds too far apart in height for the legs";
     case BodyPoseReason::kOffMap:
       return "the edge of the map";
     case BodyPoseReason::kStandable:
@@ -193,7 +195,7 @@ bool place_start(const BodyFeasibilityMap& map, const Eigen::Vector3d& start_W,
   r.reason = map.reason(start_W.x(), start_W.y(), start_W.z());
   r.message = format("the start pose (%.2f, %.2f, %.2f rad) is not standable", start_W.x(),
                      start_W.y(), start_W.z()) +
-              ": " + describe(r.reason, map.max_step_height_m());
+              ": " + describe(r.reason, map.max_step_height_m(), false);
   return false;
 }
 
@@ -217,7 +219,7 @@ ConnectivityResult check_connectivity(const BodyFeasibilityMap& map, const Eigen
     r.reason = map.cell_of(goal_W.x(), goal_W.y()) ? flood.goal_reason() : BodyPoseReason::kOffMap;
     r.message = format("the goal is blocked: no standable pose within %.2f m of (%.2f, %.2f)",
                        goal_tolerance_m, goal_W.x(), goal_W.y()) +
-                "; there: " + describe(r.reason, map.max_step_height_m());
+                "; there: " + describe(r.reason, map.max_step_height_m(), false);
     return r;
   }
   const auto c = map.cell_of(r.start_W.x(), r.start_W.y());
@@ -235,7 +237,7 @@ ConnectivityResult check_connectivity(const BodyFeasibilityMap& map, const Eigen
                   "goal not connected to the start: the body gets no closer than %.2f m at "
                   "(%.2f, %.2f)",
                   r.closest_distance_m, r.closest_W.x(), r.closest_W.y()) +
-              "; beyond it: " + describe(r.reason, map.max_step_height_m());
+              "; beyond it: " + describe(r.reason, map.max_step_height_m(), true);
   return r;
 }
 
