@@ -10,6 +10,12 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(footfall_planners SHARED
   src/body_path.cpp
   src/footstep_planner.cpp
+  src/footstep_search.cpp
+  src/search_cost.cpp
+  src/search_engine.cpp
+  src/search_lattice.cpp
+  src/search_plan.cpp
+  src/search_receding.cpp
 )
 add_library(footfall::planners ALIAS footfall_planners)
 set_target_properties(footfall_planners PROPERTIES OUTPUT_NAME footfall_planners

@@ -1,0 +1,174 @@
+#pragma once
+/// @file
+/// A best-first footstep search over the StepModel's transitions: weighted A*
+/// with an anytime schedule in the manner of ARA*, on a lattice of quantised
+/// stances, and a receding-horizon driver that searches window by window
+/// along the reference path.
+///
+/// Edge cost. Every stable step costs `step_cost` plus a penalty from the
+/// scorer's ranking of the step among its stable siblings (the other stable
+/// steps from the same state): `rank_penalty · (siblings scoring strictly
+/// higher) / (stable siblings)`, in [0, rank_penalty). Only the order of the
+/// scores enters, so every scorer maps the same way whatever its scale: the
+/// hand-tuned cost, the immediate reward (ZeroScorer), the learned
+/// r + γ·V̂(s') (a discounted return in reward units, not a cost-to-go in
+/// steps: it can neither be summed along a path nor bound one, so it ranks
+/// and nothing more) and RandomScorer (every step ties: rank 0, the search
+/// then minimises the number of steps; the seed orders the ties).
+///
+/// Heuristic, in steps times `step_cost`, the larger of two counts:
+/// - feet: a goal state has its COM within the tolerance t of the goal and
+///   each foot within the leg length L (horizontally) of its hip, itself
+///   within max|hip_B| of the COM, so every foot lies within
+///   R = t + L + max|hip_B| of the goal; a step moves one foot by at most r,
+///   the action grid's longest offset. So at least
+///   Σ_feet max(0, |foot − goal| − R) / r steps remain: a proven lower bound.
+/// - COM: max(0, |COM − goal| − t) / (body_advance_fraction · r). With the
+///   default fraction 1 it is a lower bound whenever no step moves the COM
+///   farther than a foot can move (true of every step of the tests' walks,
+///   and checked by one; the COM rule does not prove it). Near the goal,
+///   where every foot is within R, it is the part that guides the search.
+/// Both drop by at most one step's cost per step, so with fraction 1 the
+/// heuristic is admissible and consistent under that premise, and a pass at
+/// weight w costs at most w times the lattice optimum. A fraction below 1
+/// guides harder and gives that up.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "footfall/learning/scorer.hpp"
+#include "footfall/learning/state.hpp"
+#include "footfall/learning/step_model.hpp"
+
+namespace footfall::planners {
+
+/// Largest budgets SearchOptions accepts (memory is reserved against them).
+inline constexpr int kMaxSearchExpansions = 1'000'000;
+inline constexpr int kMaxSearchOpen = 20'000'000;
+
+/// Settings of one search. An aggregate: set the fields you need.
+struct SearchOptions {
+  double initial_weight{5.0};        ///< heuristic weight of the first pass, ≥ 1
+  double final_weight{1.0};          ///< the schedule stops here, in [1, initial_weight]
+  double weight_decrement{1.0};      ///< weight drop between passes, > 0
+  int max_expansions{20'000};        ///< nodes expanded over all passes
+  double max_time_s{1.0};            ///< wall time over all passes
+  int max_open{200'000};             ///< cap on the open list (plus ARA*'s INCONS list)
+  double lattice_cell_m{0.04};       ///< feet are quantised on this grid for duplicate detection
+  double yaw_bin_rad{0.0872664626};  ///< body yaw bin of the lattice key (5°)
+  double step_cost{1.0};             ///< constant cost of every step, > 0
+  double rank_penalty{2.0};          ///< cost of the scorer's worst-ranked sibling, ≥ 0
+  /// The COM's longest advance per step that the heuristic assumes, as a
+  /// fraction of the longest foot move, in (0, 1] (see the file comment).
+  double body_advance_fraction{1.0};
+  StepPass step_pass{StepPass::kScreen};  ///< how candidates are stepped (and the plan reported)
+
+  /// @throws Error naming the field that is out of range.
+  void validate() const;
+};
+
+/// How a search ended.
+enum class SearchStatus : std::uint8_t {
+  kSuccess,          ///< "success": a plan reaches the goal
+  kNoPath,           ///< "no_path": the open list ran empty before the goal
+  kBudgetExhausted,  ///< "budget_exhausted": expansions or time ran out first
+  kOpenListFull,     ///< "open_list_full": the open list reached max_open
+};
+std::string_view to_string(SearchStatus status);
+/// @throws Error for an unknown name.
+SearchStatus search_status_from_string(std::string_view name);
+
+/// Which budget stopped a search (kNone when none did).
+enum class SearchBudget : std::uint8_t {
+  kNone,           ///< "none"
+  kMaxExpansions,  ///< "max_expansions"
+  kMaxTime,        ///< "max_time_s"
+  kMaxOpen,        ///< "max_open"
+};
+std::string_view to_string(SearchBudget budget);
+/// @throws Error for an unknown name.
+SearchBudget search_budget_from_string(std::string_view name);
+
+/// The outcome. On success the plan ends at the goal; otherwise it ends at
+/// the expanded state nearest the goal (the best partial plan).
+struct SearchResult {
+  SearchStatus status{SearchStatus::kNoPath};
+  SearchBudget budget{SearchBudget::kNone};  ///< set even on success when the schedule was cut
+  std::string message;
+  std::vector<Transition> transitions;  ///< the steps in order; transitions[k].next is after step k
+  std::vector<int> actions;             ///< the action of each step
+  std::vector<double> step_costs;       ///< the search's cost of each step
+  double distance_to_goal_m{0.0};       ///< from the plan's last COM to the goal (x, y)
+  double start_distance_m{0.0};         ///< from the start COM to the goal
+  double cost{0.0};                     ///< of the returned plan (the best solution when found)
+  double first_cost{0.0};               ///< of the first solution (0 without one)
+  double final_weight{0.0};             ///< weight of the last completed pass (0: none completed)
+  int passes{0};                        ///< completed passes of the weight schedule
+  int expansions{0};
+  int generated{0};  ///< stable successors evaluated
+  int windows{1};    ///< searches run (the receding driver runs several)
+  double seconds{0.0};
+
+  double expansions_per_second() const { return seconds > 0.0 ? expansions / seconds : 0.0; }
+  /// The state the plan ends in (`start` when it has no step).
+  const State& end(const State& start) const {
+    return transitions.empty() ? start : transitions.back().next;
+  }
+};
+
+/// Searches from `start` until the COM is within `goal_tolerance_m` of `goal`
+/// (x, y in the world frame). Weighted A* with weight initial_weight; while
+/// a solution exists and budget remains, the weight drops by
+/// weight_decrement down to final_weight and the search goes on as ARA*
+/// does, reusing its g-values: OPEN keeps its nodes, states improved after
+/// their expansion in the pass (INCONS) join it, and f is recomputed.
+/// Successors are the stable transitions over all actions (falls and masked
+/// actions are dropped). Duplicates meet on a lattice: the four feet on a
+/// `lattice_cell_m` grid, the next leg and the body yaw bin; the best g per
+/// key is kept. The open list pops the least f, then the greater g, then the
+/// earlier node; successors are generated in an action order shuffled by
+/// `seed`, so one seed gives one plan, bit for bit (unless max_time_s cuts
+/// the search). Never throws for planning outcomes: they are statuses.
+/// @throws Error when the options, goal or tolerance are invalid.
+SearchResult search_footsteps(const StepModel& model, const State& start,
+                              const Eigen::Vector2d& goal, double goal_tolerance_m,
+                              const Scorer& scorer, std::uint64_t seed,
+                              const SearchOptions& options = {});
+
+/// Settings of the receding-horizon driver.
+struct RecedingOptions {
+  double horizon_m{1.5};  ///< each window's sub-goal lies this far ahead along the path
+  double commit_m{1.2};   ///< steps are kept until the COM has advanced this far, ≤ horizon_m
+  double subgoal_tolerance_m{0.1};  ///< tolerance at a sub-goal (the last window uses the goal's)
+  int max_windows{10'000};
+  double max_time_s{10.0};  ///< over all windows
+  /// Each window's search: one pass at weight 5 (only its first part is
+  /// kept, so refining it would buy little).
+  SearchOptions window{.initial_weight = 5.0,
+                       .final_weight = 5.0,
+                       .max_expansions = 4'000,
+                       .max_time_s = 1.0,
+                       .max_open = 100'000};
+
+  /// @throws Error naming the field that is out of range.
+  void validate() const;
+};
+
+/// Walks `model.path()` window by window: the sub-goal is the path point
+/// horizon_m ahead of the COM's arclength (the goal itself once it is within
+/// the horizon), the window's plan is kept up to the first step whose COM has
+/// advanced commit_m along the path (all of it in the last window), and the
+/// search starts again from there. Work grows linearly with the path length.
+/// The result concatenates the kept steps; expansions, generated nodes and
+/// windows add up. It ends with the last window's status when a window keeps
+/// no step, or with kBudgetExhausted (kMaxTime) when max_time_s runs out.
+/// @throws Error when the options, goal or tolerance are invalid.
+SearchResult search_receding(const StepModel& model, const State& start,
+                             const Eigen::Vector2d& goal, double goal_tolerance_m,
+                             const Scorer& scorer, std::uint64_t seed,
+                             const RecedingOptions& options = {});
+
+}  // namespace footfall::planners

@@ -1,0 +1,111 @@
+// The receding-horizon driver of the footstep search.
+
+#include <chrono>
+#include <cmath>
+
+#include "footfall/error.hpp"
+#include "footfall/model/rng.hpp"
+#include "footfall/planners/footstep_search.hpp"
+#include "search_engine.hpp"
+
+namespace footfall::planners {
+
+namespace {
+
+/// The point of `path` at arclength `s_m` (clamped to the path).
+Eigen::Vector2d point_at(const ReferencePath& path, double s_m) {
+  const auto& p = path.points();
+  double walked = 0.0;
+  for (std::size_t k = 1; k < p.size(); ++k) {
+    const double len = (p[k] - p[k - 1]).norm();
+    if (walked + len >= s_m) return p[k - 1] + (p[k] - p[k - 1]) * ((s_m - walked) / len);
+    walked += len;
+  }
+  return p.back();
+}
+
+/// How many of the window's steps to keep: up to the first whose COM is
+/// `commit_m` along the path from `s0_m`, or all of them.
+std::size_t steps_to_keep(const SearchResult& w, double s0_m, double commit_m, bool keep_all) {
+  if (keep_all) return w.transitions.size();
+  for (std::size_t k = 0; k < w.transitions.size(); ++k)
+    if (w.transitions[k].next.path.arclength_m >= s0_m + commit_m) return k + 1;
+  return w.transitions.size();
+}
+
+void append(const SearchResult& w, std::size_t keep, SearchResult& total) {
+  for (std::size_t k = 0; k < keep; ++k) {
+    total.transitions.push_back(w.transitions[k]);
+    total.actions.push_back(w.actions[k]);
+    total.step_costs.push_back(w.step_costs[k]);
+    total.cost += w.step_costs[k];
+  }
+}
+
+}  // namespace
+
+void RecedingOptions::validate() const {
+  FOOTFALL_CHECK(std::isfinite(horizon_m) && horizon_m > 0.0, horizon_m);
+  FOOTFALL_CHECK(std::isfinite(commit_m) && commit_m > 0.0 && commit_m <= horizon_m, commit_m,
+                 horizon_m);
+  FOOTFALL_CHECK(std::isfinite(subgoal_tolerance_m) && subgoal_tolerance_m > 0.0,
+                 subgoal_tolerance_m);
+  FOOTFALL_CHECK(max_windows > 0, max_windows);
+  FOOTFALL_CHECK(max_time_s > 0.0, max_time_s);
+  window.validate();
+}
+
+SearchResult search_receding(const StepModel& model, const State& start,
+                             const Eigen::Vector2d& goal, double goal_tolerance_m,
+                             const Scorer& scorer, std::uint64_t seed, const RecedingOptions& o) {
+  o.validate();
+  FOOTFALL_CHECK(goal.allFinite(), goal.x(), goal.y());
+  FOOTFALL_CHECK(std::isfinite(goal_tolerance_m) && goal_tolerance_m > 0.0, goal_tolerance_m);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  detail::SearchEngine engine(o.window);
+  SearchResult total;
+  total.windows = 0;
+  total.start_distance_m = (start.stance.body.p_WB.head<2>() - goal).norm();
+  total.status = SearchStatus::kSuccess;
+  total.message = "reached the goal";
+  while (true) {
+    const State& s = total.end(start);
+    if ((s.stance.body.p_WB.head<2>() - goal).norm() <= goal_tolerance_m) break;
+    if (total.windows >= o.max_windows || elapsed() > o.max_time_s) {
+      total.status = SearchStatus::kBudgetExhausted;
+      total.budget = total.windows >= o.max_windows ? SearchBudget::kNone : SearchBudget::kMaxTime;
+      total.message = total.windows >= o.max_windows
+                          ? "max_windows = " + std::to_string(o.max_windows) + " ran out"
+                          : "max_time_s = " + std::to_string(o.max_time_s) + " ran out";
+      break;
+    }
+    const double s0 = s.path.arclength_m;
+    const bool last = model.path().length_m() - s0 <= o.horizon_m ||
+                      (s.stance.body.p_WB.head<2>() - goal).norm() <= o.horizon_m;
+    const Eigen::Vector2d sub = last ? goal : point_at(model.path(), s0 + o.horizon_m);
+    const SearchResult w =
+        engine.run(model, s, sub, last ? goal_tolerance_m : o.subgoal_tolerance_m, scorer,
+                   mix_seed(seed, static_cast<std::uint64_t>(total.windows)));
+    ++total.windows;
+    total.expansions += w.expansions;
+    total.generated += w.generated;
+    const std::size_t keep =
+        steps_to_keep(w, s0, o.commit_m, last && w.status == SearchStatus::kSuccess);
+    const bool moved = keep > 0 && w.transitions[keep - 1].next.path.arclength_m > s0 + 0.01;
+    if (!moved && !(last && w.status == SearchStatus::kSuccess && keep > 0)) {
+      total.status = w.status == SearchStatus::kSuccess ? SearchStatus::kNoPath : w.status;
+      total.budget = w.budget;
+      total.message = "window " + std::to_string(total.windows) + " made no progress: " + w.message;
+      break;
+    }
+    append(w, keep, total);
+  }
+  total.distance_to_goal_m = (total.end(start).stance.body.p_WB.head<2>() - goal).norm();
+  total.seconds = elapsed();
+  return total;
+}
+
+}  // namespace footfall::planners
