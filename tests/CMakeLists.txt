@@ -44,8 +44,10 @@ target_link_libraries(footfall_terrain_tests PRIVATE footfall::terrain footfall_
                       GTest::gtest_main footfall_warnings)
 gtest_discover_tests(footfall_terrain_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(footfall_planners_tests planners/ompl_info_test.cpp planners/footstep_planner_test.cpp)
-target_link_libraries(footfall_planners_tests PRIVATE footfall::planners GTest::gtest_main
+add_executable(footfall_planners_tests planners/ompl_info_test.cpp planners/footstep_planner_test.cpp
+               planners/footstep_search_test.cpp)
+target_link_libraries(footfall_planners_tests PRIVATE footfall::planners footfall_test_support
+                      GTest::gtest_main
                       footfall_warnings)
 gtest_discover_tests(footfall_planners_tests DISCOVERY_TIMEOUT 60)
 

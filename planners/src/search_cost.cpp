@@ -7,7 +7,7 @@
 namespace footfall::planners::detail {
 
 StepHeuristic::StepHeuristic(const StepModel& model, const Eigen::Vector2d& goal,
-                             double goal_tolerance, double cost, double body_advance_fraction)
+                             double goal_tolerance, double cost, double body_advance_scale)
     : goal_W(goal), goal_tolerance_m(goal_tolerance), step_cost(cost) {
   const RobotModel& robot = model.config().robot;
   double hip_m = 0.0;
@@ -18,7 +18,7 @@ StepHeuristic::StepHeuristic(const StepModel& model, const Eigen::Vector2d& goal
     longest = std::max(longest, model.config().grid.offset_B_unchecked(a).norm());
   // A grid whose every offset is zero never moves a foot: no bound from it.
   max_foot_move_m = longest > 0.0 ? longest : 1.0;
-  body_advance_m = body_advance_fraction * max_foot_move_m;
+  body_advance_m = body_advance_scale * max_foot_move_m;
 }
 
 double StepHeuristic::operator()(const State& s) const {

@@ -21,7 +21,7 @@ struct StepHeuristic {
   double step_cost{1.0};
 
   StepHeuristic(const StepModel& model, const Eigen::Vector2d& goal_W, double goal_tolerance_m,
-                double step_cost, double body_advance_fraction);
+                double step_cost, double body_advance_scale);
   double operator()(const State& s) const;
 };
 

@@ -35,7 +35,7 @@ void SearchEngine::reset(const StepModel& model, const State& start, const Eigen
   model_ = &model;
   scorer_ = &scorer;
   heuristic_.emplace(model, goal, goal_tolerance_m, options_.step_cost,
-                     options_.body_advance_fraction);
+                     options_.body_advance_scale);
   lattice_ = {start.stance.body.p_WB.head<2>(), options_.lattice_cell_m, options_.yaw_bin_rad};
   goal_tolerance_m_ = goal_tolerance_m;
   t0_ = Clock::now();

@@ -23,15 +23,18 @@
 ///   R = t + L + max|hip_B| of the goal; a step moves one foot by at most r,
 ///   the action grid's longest offset. So at least
 ///   Σ_feet max(0, |foot − goal| − R) / r steps remain: a proven lower bound.
-/// - COM: max(0, |COM − goal| − t) / (body_advance_fraction · r). With the
-///   default fraction 1 it is a lower bound whenever no step moves the COM
-///   farther than a foot can move (true of every step of the tests' walks,
-///   and checked by one; the COM rule does not prove it). Near the goal,
-///   where every foot is within R, it is the part that guides the search.
-/// Both drop by at most one step's cost per step, so with fraction 1 the
-/// heuristic is admissible and consistent under that premise, and a pass at
-/// weight w costs at most w times the lattice optimum. A fraction below 1
-/// guides harder and gives that up.
+/// - COM: max(0, |COM − goal| − t) / (body_advance_scale · r): the COM's
+///   own distance at an assumed longest COM advance per step. This part is an
+///   estimate, not a proof: a step moves the COM across the support diagonal
+///   (from one triangle's incentre to the next), up to 1.3 r in the tests'
+///   walks over gaps and stones (one test keeps that figure true). Near the
+///   goal, where every foot is within R, it is what guides the search; with
+///   a scale of 1.3 it would stay below every measured step but guide too
+///   weakly for weight 5 to reach a goal 2 m away within 20 000 expansions.
+/// Both parts drop by at most one step's cost per step (for the COM part
+/// under its premise). With the default scale 1 the heuristic may
+/// overestimate by up to ≈ 1.3 near the goal, so a pass at weight w costs at
+/// most about 1.3·w times the lattice optimum (w with the feet part alone).
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -62,8 +65,8 @@ struct SearchOptions {
   double step_cost{1.0};             ///< constant cost of every step, > 0
   double rank_penalty{2.0};          ///< cost of the scorer's worst-ranked sibling, ≥ 0
   /// The COM's longest advance per step that the heuristic assumes, as a
-  /// fraction of the longest foot move, in (0, 1] (see the file comment).
-  double body_advance_fraction{1.0};
+  /// multiple of the longest foot move, in (0, 4] (see the file comment).
+  double body_advance_scale{1.0};
   StepPass step_pass{StepPass::kScreen};  ///< how candidates are stepped (and the plan reported)
 
   /// @throws Error naming the field that is out of range.
