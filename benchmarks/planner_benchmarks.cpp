@@ -1,14 +1,21 @@
 // The footstep planner: a 10 m plan on rough terrain (difficulty 0.5),
 // traversability grid and OMPL body path included.
 // Run: footfall_microbench --benchmark_filter=Plan --benchmark_repetitions=5
+// The footstep search alone (no body path): 5 m on flat, rough and gapped
+// ground, and the receding-horizon driver over 40 m of flat ground.
+// Run: footfall_microbench --benchmark_filter=Search --benchmark_repetitions=5
+//        --benchmark_report_aggregates_only=true
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 
+#include "footfall/learning/scorer.hpp"
 #include "footfall/planners/footstep_planner.hpp"
+#include "footfall/planners/footstep_search.hpp"
 #include "footfall/terrain/generators.hpp"
 #include "footfall/terrain/terrain.hpp"
 
@@ -103,6 +110,88 @@ BENCHMARK(BM_BodyPath)
     ->ArgsProduct({{0, 1, 2, 3}, {0, 1}, {50, 250}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(20);
+
+/// The step model as FootstepPlanner::plan makes it, on `map`, along +x from
+/// `start` for `length_m`.
+StepModel search_model(std::shared_ptr<const FootholdMap> map, const Eigen::Vector2d& start,
+                       double length_m) {
+  const RobotModel robot;
+  StepModelConfig config;
+  config.robot = robot;
+  config.grid = action_grid_preset("nav144", robot.grid_cell_m);
+  config.terrain = std::move(map);
+  config.goal_tolerance_m = 0.0;
+  config.keep_feet_on_their_side = true;
+  config.reward.progress_per_m = kNavigationProgressReward;
+  return StepModel(config, ReferencePath::straight(start, 0.0, length_m));
+}
+
+std::shared_ptr<FootholdMap> strip(terrain::TerrainKind kind, double difficulty, double length_m) {
+  terrain::GeneratorOptions g;
+  g.kind = kind;
+  g.difficulty = difficulty;
+  g.length_m = length_m;
+  g.width_m = 2.0;
+  return std::make_shared<FootholdMap>(
+      terrain::Terrain::from_heights(terrain::generate_heights(g)).sample());
+}
+
+void search_counters(benchmark::State& state, const planners::SearchResult& r, double expansions,
+                     double seconds) {
+  const double n = static_cast<double>(state.iterations());
+  state.counters["expansions"] = expansions / n;
+  state.counters["expansions_per_s"] = seconds > 0.0 ? expansions / seconds : 0.0;
+  state.counters["steps"] = static_cast<double>(r.transitions.size());
+  state.counters["success"] = r.status == planners::SearchStatus::kSuccess ? 1.0 : 0.0;
+  state.SetLabel(std::string(planners::to_string(r.status)));
+}
+
+/// One pass of weighted A* (weight 5) over 5 m: flat, rough (difficulty
+/// 0.5) or gaps (difficulty 0.3).
+void BM_FootstepSearch(benchmark::State& state) {
+  static const std::array<std::shared_ptr<FootholdMap>, 3> maps{
+      strip(terrain::TerrainKind::kFlat, 0.0, 6.5), strip(terrain::TerrainKind::kRough, 0.5, 6.5),
+      strip(terrain::TerrainKind::kGaps, 0.3, 6.5)};
+  const auto& map = maps[static_cast<std::size_t>(state.range(0))];
+  const Eigen::Vector2d start(0.5, 0.0), goal(5.5, 0.0);
+  const StepModel model = search_model(map, start, 5.5);
+  const State s0 = model.start(start, 0.0).next;
+  const HandTunedScorer scorer{RobotModel{}};
+  planners::SearchOptions o;
+  o.final_weight = o.initial_weight;
+  o.max_time_s = 10.0;
+  planners::SearchResult r;
+  double expansions = 0.0, seconds = 0.0;
+  for (auto _ : state) {
+    r = planners::search_footsteps(model, s0, goal, 0.15, scorer, 1, o);
+    expansions += r.expansions;
+    seconds += r.seconds;
+  }
+  search_counters(state, r, expansions, seconds);
+  state.SetLabel(std::string(std::array{"flat", "rough", "gaps"}[state.range(0)]) + " " +
+                 std::string(planners::to_string(r.status)));
+}
+BENCHMARK(BM_FootstepSearch)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+
+/// The receding-horizon driver (its defaults) over 40 m of flat ground.
+void BM_SearchReceding40mFlat(benchmark::State& state) {
+  static const auto map =
+      std::make_shared<FootholdMap>(flat_foothold_map({-0.6, -1.0}, {41.0, 1.0}, 0.02));
+  const StepModel model = search_model(map, {0.0, 0.0}, 40.5);
+  const State s0 = model.start({0.0, 0.0}, 0.0).next;
+  const HandTunedScorer scorer{RobotModel{}};
+  planners::SearchResult r;
+  double expansions = 0.0, seconds = 0.0;
+  for (auto _ : state) {
+    r = planners::search_receding(model, s0, {40.0, 0.0}, 0.1, scorer, 1);
+    expansions += r.expansions;
+    seconds += r.seconds;
+  }
+  search_counters(state, r, expansions, seconds);
+  state.counters["windows"] = r.windows;
+  state.counters["steps_per_m"] = static_cast<double>(r.transitions.size()) / 40.0;
+}
+BENCHMARK(BM_SearchReceding40mFlat)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace footfall

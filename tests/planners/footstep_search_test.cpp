@@ -319,7 +319,7 @@ TEST(FootstepSearch, RecedingWalksFortyMetresOfFlatGroundLikeTheGreedyLoop) {
   EXPECT_LE(r.distance_to_goal_m, 0.1);
   expect_stable_chain(r);
   EXPECT_GT(r.windows, 10);
-  EXPECT_LT(r.seconds, 5.0);  // about 0.3 s in a release build: see BM_SearchReceding40mFlat
+  EXPECT_LT(r.seconds, 5.0);  // about 0.2 s in a release build: see BM_SearchReceding40mFlat
   const GreedyEnd g = greedy(w, hand(), goal, 0.1, 5000);
   ASSERT_TRUE(g.reached);
   EXPECT_NEAR(static_cast<double>(r.transitions.size()), g.steps, 0.1 * g.steps);

@@ -143,8 +143,8 @@ SearchResult search_footsteps(const StepModel& model, const State& start,
 
 /// Settings of the receding-horizon driver.
 struct RecedingOptions {
-  double horizon_m{1.5};  ///< each window's sub-goal lies this far ahead along the path
-  double commit_m{1.2};   ///< steps are kept until the COM has advanced this far, ≤ horizon_m
+  double horizon_m{3.0};  ///< each window's sub-goal lies this far ahead along the path
+  double commit_m{2.5};   ///< steps are kept until the COM has advanced this far, ≤ horizon_m
   double subgoal_tolerance_m{0.1};  ///< tolerance at a sub-goal (the last window uses the goal's)
   int max_windows{10'000};
   double max_time_s{10.0};  ///< over all windows
