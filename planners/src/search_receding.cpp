@@ -42,6 +42,37 @@ void append(const SearchResult& w, std::size_t keep, SearchResult& total) {
   }
 }
 
+/// Keeps the first part of window `w` (started at arclength `s0_m`) in
+/// `total`; false, with `total`'s status set, when the window made no progress.
+bool keep_window(const SearchResult& w, double s0_m, bool last, const RecedingOptions& o,
+                 SearchResult& total) {
+  ++total.windows;
+  total.expansions += w.expansions;
+  total.generated += w.generated;
+  const bool done = last && w.status == SearchStatus::kSuccess;
+  const std::size_t keep = steps_to_keep(w, s0_m, o.commit_m, done);
+  const bool moved = keep > 0 && w.transitions[keep - 1].next.path.arclength_m > s0_m + 0.01;
+  if (!moved && !(done && keep > 0)) {
+    total.status = w.status == SearchStatus::kSuccess ? SearchStatus::kNoPath : w.status;
+    total.budget = w.budget;
+    total.message = "window " + std::to_string(total.windows) + " made no progress: " + w.message;
+    return false;
+  }
+  append(w, keep, total);
+  return true;
+}
+
+/// False, with `total`'s status set, when max_windows or max_time_s ran out.
+bool budget_left(const RecedingOptions& o, double elapsed_s, SearchResult& total) {
+  const bool windows = total.windows >= o.max_windows;
+  if (!windows && elapsed_s <= o.max_time_s) return true;
+  total.status = SearchStatus::kBudgetExhausted;
+  total.budget = windows ? SearchBudget::kNone : SearchBudget::kMaxTime;
+  total.message = windows ? "max_windows = " + std::to_string(o.max_windows) + " ran out"
+                          : "max_time_s = " + std::to_string(o.max_time_s) + " ran out";
+  return false;
+}
+
 }  // namespace
 
 void RecedingOptions::validate() const {
@@ -73,35 +104,15 @@ SearchResult search_receding(const StepModel& model, const State& start,
   total.message = "reached the goal";
   while (true) {
     const State& s = total.end(start);
-    if ((s.stance.body.p_WB.head<2>() - goal).norm() <= goal_tolerance_m) break;
-    if (total.windows >= o.max_windows || elapsed() > o.max_time_s) {
-      total.status = SearchStatus::kBudgetExhausted;
-      total.budget = total.windows >= o.max_windows ? SearchBudget::kNone : SearchBudget::kMaxTime;
-      total.message = total.windows >= o.max_windows
-                          ? "max_windows = " + std::to_string(o.max_windows) + " ran out"
-                          : "max_time_s = " + std::to_string(o.max_time_s) + " ran out";
-      break;
-    }
+    const double to_goal_m = (s.stance.body.p_WB.head<2>() - goal).norm();
+    if (to_goal_m <= goal_tolerance_m || !budget_left(o, elapsed(), total)) break;
     const double s0 = s.path.arclength_m;
-    const bool last = model.path().length_m() - s0 <= o.horizon_m ||
-                      (s.stance.body.p_WB.head<2>() - goal).norm() <= o.horizon_m;
+    const bool last = model.path().length_m() - s0 <= o.horizon_m || to_goal_m <= o.horizon_m;
     const Eigen::Vector2d sub = last ? goal : point_at(model.path(), s0 + o.horizon_m);
     const SearchResult w =
         engine.run(model, s, sub, last ? goal_tolerance_m : o.subgoal_tolerance_m, scorer,
                    mix_seed(seed, static_cast<std::uint64_t>(total.windows)));
-    ++total.windows;
-    total.expansions += w.expansions;
-    total.generated += w.generated;
-    const std::size_t keep =
-        steps_to_keep(w, s0, o.commit_m, last && w.status == SearchStatus::kSuccess);
-    const bool moved = keep > 0 && w.transitions[keep - 1].next.path.arclength_m > s0 + 0.01;
-    if (!moved && !(last && w.status == SearchStatus::kSuccess && keep > 0)) {
-      total.status = w.status == SearchStatus::kSuccess ? SearchStatus::kNoPath : w.status;
-      total.budget = w.budget;
-      total.message = "window " + std::to_string(total.windows) + " made no progress: " + w.message;
-      break;
-    }
-    append(w, keep, total);
+    if (!keep_window(w, s0, last, o, total)) break;
   }
   total.distance_to_goal_m = (total.end(start).stance.body.p_WB.head<2>() - goal).norm();
   total.seconds = elapsed();
