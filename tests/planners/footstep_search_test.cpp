@@ -278,6 +278,25 @@ TEST(FootstepSearch, LowerWeightsNeverMakeTheSolutionCostlier) {
   EXPECT_EQ(first.cost, r.first_cost);
 }
 
+TEST(FootstepSearch, OnAShortWalkTheScheduleImprovesDownToPlainAStar) {
+  // 30 cm ahead (0.4 m goal, 0.1 m tolerance): small enough for weight 1.
+  const World w = flat(1.0);
+  SearchOptions o;
+  o.max_expansions = 20'000;
+  o.max_time_s = 60.0;
+  const SearchResult ara = search_footsteps(w.model, w.start, {0.4, 0.0}, 0.1, hand(), 1, o);
+  ASSERT_EQ(ara.status, SearchStatus::kSuccess) << ara.message;
+  EXPECT_EQ(ara.budget, SearchBudget::kNone);
+  EXPECT_EQ(ara.passes, 5);  // weights 5, 4, 3, 2, 1
+  EXPECT_EQ(ara.final_weight, 1.0);
+  EXPECT_LT(ara.cost, ara.first_cost);  // a later pass found a cheaper plan here
+  SearchOptions a_star = o;
+  a_star.initial_weight = 1.0;
+  const SearchResult plain = search_footsteps(w.model, w.start, {0.4, 0.0}, 0.1, hand(), 1, a_star);
+  ASSERT_EQ(plain.status, SearchStatus::kSuccess) << plain.message;
+  EXPECT_NEAR(ara.cost, plain.cost, 1e-9);
+}
+
 TEST(FootstepSearch, EveryScorerReachesTheFlatGoal) {
   const World w = flat(2.0);
   const WeightsFile weights =
