@@ -130,11 +130,11 @@ struct SearchResult {
 /// their expansion in the pass (INCONS) join it, and f is recomputed.
 /// Successors are the stable transitions over all actions (falls and masked
 /// actions are dropped). Duplicates meet on a lattice: the four feet on a
-/// `lattice_cell_m` grid, the next leg and the body yaw bin; the best g per
-/// key is kept. The open list pops the least f, then the greater g, then the
-/// earlier node; successors are generated in an action order shuffled by
-/// `seed`, so one seed gives one plan, bit for bit (unless max_time_s cuts
-/// the search). Never throws for planning outcomes: they are statuses.
+/// `lattice_cell_m` grid around the start COM, the next leg, the body yaw
+/// bin and whether the state is at the goal; the best g per key is kept. The open list pops the
+/// least f, then the greater g, then the earlier node; successors are generated in an action order
+/// shuffled by `seed`, so one seed gives one plan, bit for bit (unless max_time_s cuts the search).
+/// Never throws for planning outcomes: they are statuses.
 /// @throws Error when the options, goal or tolerance are invalid.
 SearchResult search_footsteps(const StepModel& model, const State& start,
                               const Eigen::Vector2d& goal, double goal_tolerance_m,
@@ -164,10 +164,13 @@ struct RecedingOptions {
 /// horizon_m ahead of the COM's arclength (the goal itself once it is within
 /// the horizon), the window's plan is kept up to the first step whose COM has
 /// advanced commit_m along the path (all of it in the last window), and the
-/// search starts again from there. Work grows linearly with the path length.
+/// search starts again from there. A window that fails keeps the same first
+/// part of its best partial plan. Work grows linearly with the path length.
 /// The result concatenates the kept steps; expansions, generated nodes and
-/// windows add up. It ends with the last window's status when a window keeps
-/// no step, or with kBudgetExhausted (kMaxTime) when max_time_s runs out.
+/// windows add up. It ends with the window's status when a window advances
+/// less than 1 cm along the path (kNoPath if that window succeeded), or with
+/// kBudgetExhausted when max_time_s (budget kMaxTime) or max_windows (budget
+/// kNone) runs out.
 /// @throws Error when the options, goal or tolerance are invalid.
 SearchResult search_receding(const StepModel& model, const State& start,
                              const Eigen::Vector2d& goal, double goal_tolerance_m,
