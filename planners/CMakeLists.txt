@@ -8,16 +8,22 @@ list(GET OMPL_LIBRARIES 0 FOOTFALL_OMPL_CORE_LIBRARY)
 find_package(nlohmann_json 3 REQUIRED)
 
 add_library(footfall_planners SHARED
-  src/body_path.cpp
   src/body_feasibility.cpp
   src/body_feasibility_detail.cpp
   src/body_feasibility_queries.cpp
+  src/body_path.cpp
   src/connectivity.cpp
   src/dead_end_check.cpp
   src/footstep_planner.cpp
+  src/footstep_search.cpp
   src/plan_drawing.cpp
   src/plan_io.cpp
   src/plan_status.cpp
+  src/search_cost.cpp
+  src/search_engine.cpp
+  src/search_lattice.cpp
+  src/search_plan.cpp
+  src/search_receding.cpp
   src/traversability.cpp
   src/turning_arc.cpp
 )
