@@ -11,19 +11,24 @@ add_library(footfall_planners SHARED
   src/body_feasibility.cpp
   src/body_feasibility_detail.cpp
   src/body_feasibility_queries.cpp
+  src/astar_steps.cpp
   src/body_path.cpp
   src/connectivity.cpp
   src/dead_end_check.cpp
   src/footstep_planner.cpp
   src/footstep_search.cpp
+  src/plan_body_path.cpp
   src/plan_drawing.cpp
   src/plan_io.cpp
+  src/plan_refusal.cpp
+  src/plan_start.cpp
   src/plan_status.cpp
   src/search_cost.cpp
   src/search_engine.cpp
   src/search_lattice.cpp
   src/search_plan.cpp
   src/search_receding.cpp
+  src/step_loop.cpp
   src/traversability.cpp
   src/turning_arc.cpp
 )

@@ -47,6 +47,10 @@ Args plan_args() {
       {"lookahead", "N",
        "dead-end check: the chosen step must leave N more stable steps (0 = the scorer alone)",
        "2"},
+      {"search", "NAME",
+       "how footsteps are chosen: greedy (the report: the scorer alone), lookahead (with the "
+       "dead-end check) or astar (anytime weighted A* in receding windows)",
+       "lookahead"},
       {"seed", "S", "seed of the body path and tie-breaks", "1"},
       {"out", "FILE", "write the plan here (JSON)", ""},
       {"png", "FILE", "draw the plan over the terrain here (PNG)", ""},
@@ -98,6 +102,7 @@ int plan_command(std::span<char* const> argv) {
   q.max_time_s = a.number("time", 1e-3, 1e6);
   q.lookahead_steps = static_cast<int>(a.integer("lookahead", 0, planners::kMaxLookaheadSteps));
   q.body_path.planner = planners::body_path_planner_from_string(a.str("body-planner"));
+  q.search = planners::footstep_search_from_string(a.str("search"));
   q.seed = a.seed("seed");
   const std::string scorer = a.str("scorer");
   std::shared_ptr<const WeightsFile> weights;

@@ -36,8 +36,7 @@ void SearchOptions::validate() const {
   FOOTFALL_CHECK(std::isfinite(yaw_bin_rad) && yaw_bin_rad > 0.0, yaw_bin_rad);
   FOOTFALL_CHECK(std::isfinite(step_cost) && step_cost > 0.0, step_cost);
   FOOTFALL_CHECK(finite_at_least(rank_penalty, 0.0), rank_penalty);
-  FOOTFALL_CHECK(body_advance_scale > 0.0 && body_advance_scale <= 4.0,
-                 body_advance_scale);
+  FOOTFALL_CHECK(body_advance_scale > 0.0 && body_advance_scale <= 4.0, body_advance_scale);
   const int step_pass_value = static_cast<int>(step_pass);
   FOOTFALL_CHECK(step_pass == StepPass::kFull || step_pass == StepPass::kScreen, step_pass_value);
 }

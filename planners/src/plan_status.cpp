@@ -12,7 +12,8 @@ constexpr NameTable<PlanStatus, kPlanStatusCount> kStatuses{
 constexpr NameTable<FailureCause, kFailureCauseCount> kCauses{
     "failure cause",
     {"none", "invalid_request", "goal_blocked", "start_blocked", "no_body_path", "unstable_start",
-     "no_reachable_foothold", "margin_below_zero", "no_progress", "step_budget", "time_budget"}};
+     "no_reachable_foothold", "margin_below_zero", "no_progress", "step_budget", "time_budget",
+     "goal_unreachable"}};
 
 }  // namespace
 

@@ -72,6 +72,27 @@ TraversabilityGrid TraversabilityGrid::from_footholds(const FootholdMap& map,
   return t;
 }
 
+TraversabilityGrid TraversabilityGrid::from_feasibility(const BodyFeasibilityMap& map) {
+  TraversabilityGrid t;
+  t.geometry_ = map.geometry();
+  t.fraction_.assign(t.geometry_.cell_count(), 0.0F);
+  t.cost_.assign(t.geometry_.cell_count(), std::numeric_limits<float>::infinity());
+  for (int j = 0; j < t.geometry_.ny; ++j) {
+    for (int i = 0; i < t.geometry_.nx; ++i) {
+      const std::size_t k = static_cast<std::size_t>(j) * t.geometry_.nx + i;
+      int standable = 0;
+      for (int b = 0; b < map.yaw_bins(); ++b) {
+        const std::size_t pose = map.index(i, j, b);
+        if (!map.standable_at(pose)) continue;
+        ++standable;
+        t.cost_[k] = std::min(t.cost_[k], static_cast<float>(map.cost_at(pose)));
+      }
+      t.fraction_[k] = static_cast<float>(standable) / static_cast<float>(map.yaw_bins());
+    }
+  }
+  return t;
+}
+
 std::optional<std::size_t> TraversabilityGrid::index_of(const Eigen::Vector2d& p) const {
   const double u = (p.x() - geometry_.origin_W.x()) / geometry_.cell_m;
   const double v = (p.y() - geometry_.origin_W.y()) / geometry_.cell_m;

@@ -16,7 +16,7 @@ DATA = os.environ.get("FOOTFALL_DATA_DIR", "data")
 SMOKE = os.path.join(DATA, "suites", "smoke.json")
 COLUMNS = ("run_id,suite,terrain,kind,difficulty,robot,feasible,pair,start_x,start_y,start_yaw,goal_x,"
            "goal_y,scorer,com_rule,seed,status,cause,steps,distance_to_goal_m,body_path_m,"
-           "walked_m,min_margin_m,mean_margin_m,time_total_s,time_per_step_ms").split(",")
+           "walked_m,min_margin_m,mean_margin_m,search,expansions,time_total_s,time_per_step_ms").split(",")
 TIMING = {"time_total_s", "time_per_step_ms"}
 
 

@@ -161,7 +161,7 @@ TEST_P(ConnectivityTest, GeneratedTerrainsAreNotRefused) {
   // The check is a refusal: it must not refuse the generated kinds the step
   // loop walks (the default suite's gaps, stairs, blocks, ... up to
   // difficulty 1), scaled with the robot.
-  for (std::string_view kind : terrain::terrain_kind_names())
+  for (std::string_view kind : terrain::curriculum_kind_names())
     for (double difficulty : {0.0, 0.3, 0.6, 1.0}) {
       terrain::GeneratorOptions g;
       g.kind = terrain::terrain_kind_from_string(kind);

@@ -279,7 +279,10 @@ TEST(FootstepPlanner, InvalidRequestsReturnAStatusAndAMessageNeverAThrow) {
          "start is off the map");
   status(request(m, {1.0, 0.0, 0.0}, {9.0, 0.0}), PlanStatus::kInvalidRequest,
          "goal is off the map");
-  status(request(m, {1.0, 0.0, 0.0}, {4.0, -1.0}), PlanStatus::kInvalidRequest, "obstacle");
+  // A goal on top of the 1 m wall: the body could stand there, but never get up.
+  status(request(m, {1.0, 0.0, 0.0}, {4.0, -1.0}), PlanStatus::kNoBodyPath, "not connected");
+  EXPECT_EQ(planner.plan(request(m, {1.0, 0.0, 0.0}, {4.0, -1.0})).cause,
+            FailureCause::kGoalUnreachable);
   status(request(m, {std::nan(""), 0.0, 0.0}, {6.0, 0.0}), PlanStatus::kInvalidRequest,
          "not finite");
   status(request(m, {1.0, 0.0, 0.0}, {std::nan(""), 0.0}), PlanStatus::kInvalidRequest,
@@ -307,7 +310,10 @@ TEST(FootstepPlanner, InvalidRequestsReturnAStatusAndAMessageNeverAThrow) {
         if (std::abs(g.geometry.centre_W(i, j).x() - 4.0) < 0.3) g.at(i, j) = std::nanf("");
     return std::make_shared<FootholdMap>(FootholdMap::from_heights(g));
   }();
-  status(request(enclosed, {1.0, 0.0, 0.0}, {6.0, 0.0}), PlanStatus::kNoBodyPath, "no body path");
+  // The gap is 0.6 m wide: wider than the small robot's stride, refused
+  // before a foothold is ranked, naming where the body gets to.
+  status(request(enclosed, {1.0, 0.0, 0.0}, {6.0, 0.0}), PlanStatus::kNoBodyPath,
+         "no closer than 2.36 m at (3.64, 0.00); beyond it: no footholds");
   // Found by fuzz_plan_request: a finite but absurd body (1e200 m) overflowed
   // the footprint's cell count (undefined behaviour, caught by UBSan's
   // float-cast-overflow check in the asan preset). Nothing is traversable.
@@ -356,6 +362,74 @@ TEST(PlanIo, JsonHasStatusMessageAndFootstepsInTheMapFrame) {
   for (std::string_view s :
        {"success", "fell", "stuck", "no_body_path", "invalid_request", "budget_exhausted"})
     EXPECT_EQ(to_string(plan_status_from_string(s)), s);
+}
+
+}  // namespace
+}  // namespace footfall::planners
+
+namespace footfall::planners {
+namespace {
+
+/// The flat map with a hole of `radius` (no support) around `centre`.
+std::shared_ptr<FootholdMap> holed_map(const Eigen::Vector2d& centre, double radius) {
+  HeightGrid g = flat_8_by_6();
+  for (int j = 0; j < g.geometry.ny; ++j)
+    for (int i = 0; i < g.geometry.nx; ++i)
+      if ((g.geometry.centre_W(i, j) - centre).norm() < radius) g.at(i, j) = std::nanf("");
+  return std::make_shared<FootholdMap>(FootholdMap::from_heights(g));
+}
+
+TEST(FootstepPlanner, AGoalInAHoleIsBlockedAndAStartOverASmallHoleIsMoved) {
+  const FootstepPlanner planner;
+  // A 1 m hole around the goal: no body pose stands within the tolerance.
+  const PlanResult blocked =
+      planner.plan(request(holed_map({5.0, 0.0}, 0.5), {1.0, 0.0, 0.0}, {5.0, 0.0}));
+  EXPECT_EQ(blocked.cause, FailureCause::kGoalBlocked) << blocked.message;
+  EXPECT_EQ(blocked.status, PlanStatus::kInvalidRequest);
+  // A 5 cm hole under the LF foot of the start stance: the start moves a few
+  // centimetres, and the plan goes on from there.
+  const RobotModel robot;
+  const Eigen::Vector2d lf = Eigen::Vector2d(1.0, 0.0) + robot.hip_B(Leg::kLF);
+  const PlanResult moved =
+      planner.plan(request(holed_map(lf, 0.05), {1.0, 0.0, 0.0}, {3.0, 0.0}));
+  EXPECT_EQ(moved.status, PlanStatus::kSuccess) << moved.message;
+  EXPECT_TRUE(moved.start_replaced);
+  EXPECT_GT((moved.start - Eigen::Vector3d(1.0, 0.0, 0.0)).norm(), 0.0);
+  EXPECT_LE((moved.start - Eigen::Vector3d(1.0, 0.0, 0.0)).norm(), 0.25 * robot.body_length_m);
+  // With re-placing off, the same start is refused.
+  PlanRequest q = request(holed_map(lf, 0.05), {1.0, 0.0, 0.0}, {3.0, 0.0});
+  q.start_replace_radius_m = 0.0;
+  const PlanResult refused = planner.plan(q);
+  EXPECT_EQ(refused.cause, FailureCause::kStartBlocked) << refused.message;
+}
+
+TEST(FootstepPlanner, GreedyIsLookaheadZeroAndTheSearchReachesTheGoal) {
+  const auto m = map();
+  const FootstepPlanner planner;
+  PlanRequest greedy = request(m, {1.0, 0.0, 0.0}, {5.0, 0.5});
+  greedy.search = FootstepSearchKind::kGreedy;
+  PlanRequest zero = greedy;
+  zero.search = FootstepSearchKind::kLookahead;
+  zero.lookahead_steps = 0;
+  const PlanResult a = planner.plan(greedy), b = planner.plan(zero);
+  ASSERT_EQ(a.footsteps.size(), b.footsteps.size());
+  for (std::size_t k = 0; k < a.footsteps.size(); ++k)
+    EXPECT_EQ(a.footsteps[k].position_W, b.footsteps[k].position_W);
+  PlanRequest astar = greedy;
+  astar.search = FootstepSearchKind::kAstar;
+  const PlanResult s = planner.plan(astar);
+  EXPECT_EQ(s.status, PlanStatus::kSuccess) << s.message;
+  EXPECT_GT(s.expansions, 0);
+  EXPECT_EQ(s.footsteps.size(), static_cast<std::size_t>(s.steps) + 4);
+  for (double margin : s.margins) EXPECT_GE(margin, 0.0);
+  EXPECT_EQ(planner.plan(astar).footsteps.size(), s.footsteps.size());  // deterministic
+  EXPECT_THROW((void)footstep_search_from_string("dijkstra"), Error);
+  for (std::string_view name : footstep_search_names())
+    EXPECT_EQ(to_string(footstep_search_from_string(name)), name);
+  astar.astar.window.initial_weight = 0.5;
+  const PlanResult bad = planner.plan(astar);
+  EXPECT_EQ(bad.status, PlanStatus::kInvalidRequest);
+  EXPECT_NE(bad.message.find("weight"), std::string::npos) << bad.message;
 }
 
 }  // namespace

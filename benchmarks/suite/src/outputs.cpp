@@ -34,14 +34,14 @@ using nlohmann::json;
 using planners::FailureCause;
 using planners::PlanStatus;
 
-constexpr std::array<std::string_view, 26> kColumns{
+constexpr std::array<std::string_view, 28> kColumns{
     "run_id",       "suite",           "terrain",      "kind",
     "difficulty",   "robot",           "feasible",     "pair",
     "start_x",      "start_y",         "start_yaw",    "goal_x",
     "goal_y",       "scorer",          "com_rule",     "seed",
     "status",       "cause",           "steps",        "distance_to_goal_m",
     "body_path_m",  "walked_m",        "min_margin_m", "mean_margin_m",
-    "time_total_s", "time_per_step_ms"};
+    "search",       "expansions",      "time_total_s", "time_per_step_ms"};
 constexpr std::array<std::string_view, 2> kTiming{"time_total_s", "time_per_step_ms"};
 
 std::string fmt(double v, const char* format) {
@@ -274,6 +274,8 @@ std::string runs_csv(const std::vector<RunRow>& rows) {
                                      fmt(r.walked_m, "%.4f"),
                                      fmt(r.min_margin_m, "%.6f"),
                                      fmt(r.mean_margin_m, "%.6f"),
+                                     std::string(planners::to_string(r.search)),
+                                     std::to_string(r.expansions),
                                      fmt(r.time_total_s, "%.6f"),
                                      fmt(r.time_per_step_ms, "%.5f")};
     for (std::size_t i = 0; i < f.size(); ++i) out += (i ? "," : "") + f[i];
@@ -327,8 +329,10 @@ std::vector<RunRow> parse_runs_csv(const std::string& text, const std::string& w
       r.walked_m = parse_double(f[21], where + ", walked_m");
       r.min_margin_m = parse_double(f[22], where + ", min_margin_m");
       r.mean_margin_m = parse_double(f[23], where + ", mean_margin_m");
-      r.time_total_s = parse_double(f[24], where + ", time_total_s");
-      r.time_per_step_ms = parse_double(f[25], where + ", time_per_step_ms");
+      r.search = planners::footstep_search_from_string(f[24]);
+      r.expansions = static_cast<int>(parse_int(f[25], where + ", expansions"));
+      r.time_total_s = parse_double(f[26], where + ", time_total_s");
+      r.time_per_step_ms = parse_double(f[27], where + ", time_per_step_ms");
     } catch (const Error& e) {
       const std::string m = e.what();
       throw Error(m.rfind(what, 0) == 0 ? m : where + ": " + m);
@@ -588,11 +592,11 @@ std::string ompl_log(const SuiteInfo& s, const std::vector<RunRow>& rows, double
       << (spec && !spec->weights_path.empty() ? fs::path(spec->weights_path).filename().string()
                                               : "none")
       << "\n";
-    o << "17 properties for each run\n"
+    o << "19 properties for each run\n"
          "run_id INTEGER\nterrain VARCHAR(128)\nkind ENUM\ndifficulty REAL\npair INTEGER\n"
          "seed INTEGER\ntime REAL\nsolved BOOLEAN\nstatus ENUM\ncause ENUM\nsteps INTEGER\n"
          "distance_to_goal REAL\nbody_path_length REAL\nsolution_length REAL\nmin_margin REAL\n"
-         "mean_margin REAL\ntime_per_step REAL\n";
+         "mean_margin REAL\ntime_per_step REAL\nsearch VARCHAR(16)\nexpansions INTEGER\n";
     std::vector<const RunRow*> mine;
     for (const RunRow& r : rows)
       if (planner_of(r) == name) mine.push_back(&r);
@@ -605,7 +609,8 @@ std::string ompl_log(const SuiteInfo& s, const std::vector<RunRow>& rows, double
         << static_cast<int>(r->cause) << "; " << r->steps << "; " << value(r->distance_to_goal_m)
         << "; " << value(r->body_path_m) << "; " << value(r->walked_m) << "; "
         << value(r->min_margin_m) << "; " << value(r->mean_margin_m) << "; "
-        << value(r->time_per_step_ms) << "; \n";
+        << value(r->time_per_step_ms) << "; " << planners::to_string(r->search) << "; "
+        << r->expansions << "; \n";
     }
     o << ".\n";
   }

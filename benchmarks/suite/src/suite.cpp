@@ -172,6 +172,14 @@ std::vector<StartGoal> pairs_of(const Where& w, const json& j, const std::string
   w.fail(field, "must be \"given\", a list of {start, goal} or {random: N, start_box, goal_box}");
 }
 
+planners::FootstepSearchKind search_kind(const Where& w, const json& j, const std::string& field) {
+  try {
+    return planners::footstep_search_from_string(string(w, j, field));
+  } catch (const Error& e) {
+    w.fail(field, e.what());
+  }
+}
+
 ScorerSpec scorer_spec(const Where& w, const json& j, const std::string& field,
                        const std::string& base_dir) {
   ScorerSpec s;
@@ -182,6 +190,7 @@ ScorerSpec scorer_spec(const Where& w, const json& j, const std::string& field,
     s.type = j.contains("type") ? string(w, j.at("type"), field + ".type") : s.label;
     if (j.contains("weights"))
       s.weights_path = resolve(base_dir, string(w, j.at("weights"), field + ".weights"));
+    if (j.contains("search")) s.search = search_kind(w, j.at("search"), field + ".search");
   }
   check_name(w, field + ".name", s.label);
   if (s.type != "learned" && s.type != "hand" && s.type != "zero" && s.type != "random")
@@ -324,6 +333,7 @@ Suite parse_suite(const std::string& text, const std::string& base_dir, const st
   if (j.contains("lookahead_steps"))
     s.lookahead_steps = static_cast<int>(
         integer(w, j.at("lookahead_steps"), "lookahead_steps", 0, planners::kMaxLookaheadSteps));
+  if (j.contains("search")) s.search = search_kind(w, j.at("search"), "search");
   if (j.contains("body_path_planner")) {
     try {
       s.body_path_planner = planners::body_path_planner_from_string(
@@ -588,6 +598,8 @@ RunRow row_of(const Suite& s, const Run& r, const planners::PlanResult& p) {
   row.status = p.status;
   row.cause = p.cause;
   row.steps = p.steps;
+  row.search = s.scorers[r.scorer].search.value_or(s.search);
+  row.expansions = p.expansions;
   row.distance_to_goal_m =
       p.com_track.empty() ? std::numeric_limits<double>::quiet_NaN() : p.distance_to_goal_m;
   row.body_path_m = p.path_length_m;
@@ -702,6 +714,7 @@ BenchResult run_suite(const Suite& s, const BenchOptions& o) {
         q.max_time_s = s.max_time_s;
         q.max_steps_without_progress = s.max_steps_without_progress;
         q.lookahead_steps = s.lookahead_steps;
+        q.search = s.scorers[r.scorer].search.value_or(s.search);
         q.body_path.planner = s.body_path_planner;
         q.seed = s.seeds[r.seed];
         const planners::PlanResult p = planner.plan(q);

@@ -40,6 +40,8 @@ py::dict row_dict(const bench::RunRow& r) {
   d["walked_m"] = r.walked_m;
   d["min_margin_m"] = r.min_margin_m;
   d["mean_margin_m"] = r.mean_margin_m;
+  d["search"] = std::string(planners::to_string(r.search));
+  d["expansions"] = r.expansions;
   d["time_total_s"] = r.time_total_s;
   d["time_per_step_ms"] = r.time_per_step_ms;
   return d;

@@ -26,6 +26,7 @@ struct PyPlanRequest {
   double max_time{10.0};
   int lookahead_steps{planners::kDefaultLookaheadSteps};
   std::string body_planner{"rrt_connect"};
+  std::string search{"lookahead"};
   std::uint64_t seed{1};
 
   planners::PlanRequest to_cpp() const {
@@ -41,6 +42,7 @@ struct PyPlanRequest {
     q.max_time_s = max_time;
     q.lookahead_steps = lookahead_steps;
     q.body_path.planner = planners::body_path_planner_from_string(body_planner);
+    q.search = planners::footstep_search_from_string(search);
     q.seed = seed;
     return q;
   }
@@ -84,6 +86,9 @@ void define_planning(py::module_& m) {
                      "Dead-end check depth (0 = the scorer alone decides)")
       .def_readwrite("body_planner", &PyPlanRequest::body_planner,
                      "'rrt_connect', 'rrt_star', 'bit_star' or 'prm_star'")
+      .def_readwrite("search", &PyPlanRequest::search,
+                     "greedy (the scorer alone), lookahead (with the dead-end check) or astar "
+                     "(anytime weighted A* in receding windows)")
       .def_readwrite("seed", &PyPlanRequest::seed)
       .def("__repr__", [](const PyPlanRequest& q) {
         return "PlanRequest(start=(" + std::to_string(q.start.x()) + ", " +
@@ -97,6 +102,13 @@ void define_planning(py::module_& m) {
       .def_readonly("message", &PlanResult::message)
       .def_readonly("steps", &PlanResult::steps)
       .def_readonly("dead_ends_avoided", &PlanResult::dead_ends_avoided)
+      .def_readonly("expansions", &PlanResult::expansions)
+      .def_readonly("start_replaced", &PlanResult::start_replaced)
+      .def_property_readonly("start",
+                             [](const PlanResult& r) {
+                               return py::make_tuple(r.start.x(), r.start.y(), r.start.z());
+                             })
+      .def_readonly("body_path_fallback", &PlanResult::body_path_fallback)
       .def_readonly("distance_to_goal", &PlanResult::distance_to_goal_m)
       .def_readonly("path_length", &PlanResult::path_length_m)
       .def_property_readonly(

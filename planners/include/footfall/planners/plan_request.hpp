@@ -7,7 +7,9 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "footfall/learning/reward.hpp"
@@ -15,7 +17,9 @@
 #include "footfall/model/foothold_map.hpp"
 #include "footfall/model/leg.hpp"
 #include "footfall/model/robot_model.hpp"
+#include "footfall/planners/body_feasibility.hpp"
 #include "footfall/planners/body_path.hpp"
+#include "footfall/planners/footstep_search.hpp"
 #include "footfall/planners/plan_status.hpp"
 #include "footfall/stability/com_rule.hpp"
 
@@ -33,6 +37,17 @@ struct Footstep {
 /// may try every action).
 inline constexpr int kDefaultLookaheadSteps = 2;
 inline constexpr int kMaxLookaheadSteps = 4;
+
+/// How the footsteps are chosen along the body path.
+enum class FootstepSearchKind : std::uint8_t {
+  kGreedy,     ///< "greedy": the scorer's best step each time (the report; lookahead 0)
+  kLookahead,  ///< "lookahead": greedy with the dead-end check (lookahead_steps)
+  kAstar,      ///< "astar": anytime weighted A* in receding windows (search_receding)
+};
+std::string_view to_string(FootstepSearchKind kind);
+/// @throws Error for an unknown name.
+FootstepSearchKind footstep_search_from_string(std::string_view name);
+std::span<const std::string_view> footstep_search_names();
 
 struct PlanRequest {
   std::shared_ptr<const FootholdMap> map{};
@@ -57,13 +72,24 @@ struct PlanRequest {
   /// end of a turn. 0 = off: the scorer alone decides (a fall it picks ends
   /// the plan). At most kMaxLookaheadSteps.
   int lookahead_steps{kDefaultLookaheadSteps};
+  /// How footsteps are chosen; lookahead_steps applies to kLookahead only.
+  FootstepSearchKind search{FootstepSearchKind::kLookahead};
+  /// The kAstar search's windows and budgets (its time is also bounded by max_time_s).
+  RecedingOptions astar{};
   std::uint64_t seed{1};
   BodyPathOptions body_path{};
+  /// Where the body can stand: built once per request over the start–goal
+  /// region; refuses unreachable goals before any foothold is ranked.
+  BodyFeasibilityOptions feasibility{};
+  /// A start whose feet cannot stand where asked is moved to the nearest
+  /// pose within this distance where they can (same yaw); < 0 = a quarter of
+  /// the body length, 0 = never moved [m].
+  double start_replace_radius_m{-1.0};
 };
 
 /// Where a plan's time went [s].
 struct PlanTimings {
-  double traversability_s{0.0};
+  double traversability_s{0.0};  ///< the body feasibility map and the connectivity check
   double body_path_s{0.0};
   double footsteps_s{0.0};
   double total_s{0.0};
@@ -85,6 +111,17 @@ struct PlanResult {
   int dead_ends_avoided{0};
   double distance_to_goal_m{0.0};
   double path_length_m{0.0};
+  /// The search's work (kAstar; 0 for the step loops): nodes expanded and
+  /// stable successors evaluated.
+  int expansions{0};
+  int generated{0};
+  /// The start the walk began from (x, y [m], yaw [rad]): the request's, or
+  /// the nearby pose it was moved to (see start_replace_radius_m).
+  Eigen::Vector3d start{Eigen::Vector3d::Zero()};
+  bool start_replaced{false};
+  /// The body path is a straight line because OMPL found none over the
+  /// feasibility grid, although the connectivity check joined start and goal.
+  bool body_path_fallback{false};
   PlanTimings timings{};
 
   /// True when the plan reached the goal.

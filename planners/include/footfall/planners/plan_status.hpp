@@ -28,8 +28,8 @@ inline constexpr int kPlanStatusCount = 6;
 enum class FailureCause : std::uint8_t {
   kNone,                 ///< "none": success
   kInvalidRequest,       ///< "invalid_request": malformed (NaN, off the map, bad budgets)
-  kGoalBlocked,          ///< "goal_blocked": the body cannot stand at the goal
-  kStartBlocked,         ///< "start_blocked": a start foot has no valid foothold
+  kGoalBlocked,          ///< "goal_blocked": no standable body pose within the goal tolerance
+  kStartBlocked,         ///< "start_blocked": the body cannot stand at or near the start
   kNoBodyPath,           ///< "no_body_path"
   kUnstableStart,        ///< "unstable_start": the start stance has a negative margin
   kNoReachableFoothold,  ///< "no_reachable_foothold": every action of the leg is masked
@@ -37,12 +37,15 @@ enum class FailureCause : std::uint8_t {
   kNoProgress,           ///< "no_progress": stuck, moving but not along the body path
   kStepBudget,           ///< "step_budget": the step budget ran out
   kTimeBudget,           ///< "time_budget": the time budget ran out
+  /// "goal_unreachable": start and goal are standable but no chain of body
+  /// poses joins them (a wall, a gap); refused before any foothold is ranked
+  kGoalUnreachable,
 };
 std::string_view to_string(FailureCause cause);
 /// @throws Error for an unknown name.
 FailureCause failure_cause_from_string(std::string_view name);
 /// Every cause name, in enum order.
 std::span<const std::string_view> failure_cause_names();
-inline constexpr int kFailureCauseCount = 11;
+inline constexpr int kFailureCauseCount = 12;
 
 }  // namespace footfall::planners

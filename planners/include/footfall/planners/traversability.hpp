@@ -10,6 +10,7 @@
 
 #include "footfall/model/foothold_map.hpp"
 #include "footfall/model/robot_model.hpp"
+#include "footfall/planners/body_feasibility.hpp"
 
 namespace footfall::planners {
 
@@ -32,6 +33,9 @@ class TraversabilityGrid {
   /// @throws Error for invalid options or an empty map.
   static TraversabilityGrid from_footholds(const FootholdMap& map, const RobotModel& robot,
                                            const TraversabilityOptions& options = {});
+  /// The feasibility map seen from above: a cell is traversable when the
+  /// body can stand there at some yaw, at the lowest cost over yaw.
+  static TraversabilityGrid from_feasibility(const BodyFeasibilityMap& map);
   [[nodiscard]] bool traversable(const Eigen::Vector2d& p_W) const;
   [[nodiscard]] double cost(const Eigen::Vector2d& p_W) const;  ///< +∞ where not traversable
   const GridGeometry& geometry() const { return geometry_; }

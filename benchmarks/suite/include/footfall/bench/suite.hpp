@@ -26,6 +26,8 @@ struct ScorerSpec {
   std::string label;
   std::string type;
   std::string weights_path;  ///< learned only; resolved against the suite's folder
+  /// This scorer's footstep search, when not the suite's.
+  std::optional<planners::FootstepSearchKind> search{};
 };
 
 struct StartGoal {
@@ -66,6 +68,8 @@ struct Suite {
   /// The planner's dead-end check (PlanRequest::lookahead_steps); 0 compares
   /// the scorers alone.
   int lookahead_steps{planners::kDefaultLookaheadSteps};
+  /// How every scorer's footsteps are chosen, unless its entry says.
+  planners::FootstepSearchKind search{planners::FootstepSearchKind::kLookahead};
   /// OMPL's planner for the body paths (rrt_connect unless the suite says).
   planners::BodyPathPlanner body_path_planner{planners::BodyPathPlanner::kRrtConnect};
   /// The paired comparison in the summary: labels of two scorers, or empty.
@@ -97,6 +101,8 @@ struct RunRow {
   planners::PlanStatus status{planners::PlanStatus::kInvalidRequest};
   planners::FailureCause cause{planners::FailureCause::kInvalidRequest};
   int steps{0};
+  planners::FootstepSearchKind search{planners::FootstepSearchKind::kLookahead};
+  int expansions{0};  ///< nodes the search expanded (0 for the step loops)
   double distance_to_goal_m{std::numeric_limits<double>::quiet_NaN()};
   double body_path_m{0.0};  ///< length of OMPL's body path
   double walked_m{0.0};     ///< length of the COM track
