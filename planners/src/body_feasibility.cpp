@@ -72,7 +72,7 @@ class BodyFeasibilityBuilder {
     o.validate();
     robot.validate();
     FOOTFALL_CHECK(!map.empty(), "empty foothold map");
-    const detail::LegRegion region = detail::leg_region(robot, o.reach_fraction);
+    const detail::LegRegion region = detail::leg_region(robot, o.reach_fraction, o.outer_regions);
     const double fcell = map.geometry().cell_m;
     const int k = static_cast<int>(std::lround(region.half_m / fcell));
     BodyFeasibilityMap m;

@@ -80,7 +80,7 @@ void window_extreme(std::vector<float>& grid, int px, int py, int k, Better bett
 
 }  // namespace
 
-LegRegion leg_region(const RobotModel& robot, double reach_fraction) {
+LegRegion leg_region(const RobotModel& robot, double reach_fraction, bool outer) {
   const LegReach reach(robot);
   const double h0 = robot.nominal_height_m;
   if (!reach.reachable({0.0, 0.0, -h0}))
@@ -92,11 +92,14 @@ LegRegion leg_region(const RobotModel& robot, double reach_fraction) {
     r.horizontal_reach_m =
         std::min(r.horizontal_reach_m,
                  reach_along(reach, 2.0 * kPi * d / kDirections, h0, r.horizontal_reach_m));
-  const double radius = reach_fraction * r.horizontal_reach_m;
-  r.half_m = radius / std::sqrt(2.0);
+  // Outer: the square around the whole reach disc, and the heights the leg
+  // reaches straight under the hip (the widest range): every foothold a foot
+  // could use is inside, so a pose refused with it is surely not standable.
+  const double radius = outer ? r.horizontal_reach_m : reach_fraction * r.horizontal_reach_m;
+  r.half_m = outer ? radius : radius / std::sqrt(2.0);
   // Star-shaped reach: the circle through the square's corners is reachable
   // at h0 up to rounding; shrink it a hair so the height scan starts inside.
-  const double probe = radius * (1.0 - 1e-6);
+  const double probe = outer ? 0.0 : radius * (1.0 - 1e-6);
   constexpr double kStep = 0.001;  // m
   r.height_min_m = r.height_max_m = h0;
   while (r.height_min_m - kStep > 0.0 && reachable_over(reach, r.height_min_m - kStep, probe))

@@ -28,7 +28,7 @@ struct LegRegion {
 /// reach at the nominal height, scaled by `reach_fraction`, inscribed as a
 /// square; then the heights reachable at its centre and corners.
 /// @throws Error when the nominal stance itself is out of reach.
-LegRegion leg_region(const RobotModel& robot, double reach_fraction);
+LegRegion leg_region(const RobotModel& robot, double reach_fraction, bool outer);
 
 /// The spread of the legs' support heights [m] (kLegs order; hips at
 /// `hips_B`, symmetric about the body centre) left after the body plane

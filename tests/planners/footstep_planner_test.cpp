@@ -313,7 +313,7 @@ TEST(FootstepPlanner, InvalidRequestsReturnAStatusAndAMessageNeverAThrow) {
   // The gap is 0.6 m wide: wider than the small robot's stride, refused
   // before a foothold is ranked, naming where the body gets to.
   status(request(enclosed, {1.0, 0.0, 0.0}, {6.0, 0.0}), PlanStatus::kNoBodyPath,
-         "no closer than 2.36 m at (3.64, 0.00); beyond it: no footholds");
+         "at (3.72, 0.00); beyond it: no footholds (a gap)");
   // Found by fuzz_plan_request: a finite but absurd body (1e200 m) overflowed
   // the footprint's cell count (undefined behaviour, caught by UBSan's
   // float-cast-overflow check in the asan preset). Nothing is traversable.
@@ -390,8 +390,7 @@ TEST(FootstepPlanner, AGoalInAHoleIsBlockedAndAStartOverASmallHoleIsMoved) {
   // centimetres, and the plan goes on from there.
   const RobotModel robot;
   const Eigen::Vector2d lf = Eigen::Vector2d(1.0, 0.0) + robot.hip_B(Leg::kLF);
-  const PlanResult moved =
-      planner.plan(request(holed_map(lf, 0.05), {1.0, 0.0, 0.0}, {3.0, 0.0}));
+  const PlanResult moved = planner.plan(request(holed_map(lf, 0.05), {1.0, 0.0, 0.0}, {3.0, 0.0}));
   EXPECT_EQ(moved.status, PlanStatus::kSuccess) << moved.message;
   EXPECT_TRUE(moved.start_replaced);
   EXPECT_GT((moved.start - Eigen::Vector3d(1.0, 0.0, 0.0)).norm(), 0.0);

@@ -55,6 +55,14 @@ struct BodyFeasibilityOptions {
   /// gap one foot can step over. The legs' height range is what they reach
   /// over the whole disc, so a larger fraction narrows it.
   double reach_fraction{0.8};
+  /// Judge poses by an outer bound instead: each foot's region is the square
+  /// around the leg's whole horizontal reach, with the heights it reaches
+  /// straight under the hip. A pose refused so is surely not standable, which
+  /// is what refusals need (the planner uses it); the inner regions above
+  /// (reach_fraction) say where standing is easy. A foot that must cross a gap
+  /// moves from the back of its reach to the front within one stance, which
+  /// the inner square (≈ 0.57 of the reach) cannot show.
+  bool outer_regions{false};
   /// Largest body pitch and roll [rad] (each) when the body follows the feet's
   /// heights (stairs, slopes): ≈ 20°.
   double max_tilt_rad{0.35};

@@ -49,6 +49,13 @@ std::string_view to_string(FootstepSearchKind kind);
 FootstepSearchKind footstep_search_from_string(std::string_view name);
 std::span<const std::string_view> footstep_search_names();
 
+/// The planner's feasibility options: outer regions, so that a refusal is sure.
+inline BodyFeasibilityOptions outer_feasibility_options() {
+  BodyFeasibilityOptions o;
+  o.outer_regions = true;
+  return o;
+}
+
 struct PlanRequest {
   std::shared_ptr<const FootholdMap> map{};
   Eigen::Vector3d start{Eigen::Vector3d::Zero()};  ///< x, y [m], yaw [rad]
@@ -80,7 +87,7 @@ struct PlanRequest {
   BodyPathOptions body_path{};
   /// Where the body can stand: built once per request over the start–goal
   /// region; refuses unreachable goals before any foothold is ranked.
-  BodyFeasibilityOptions feasibility{};
+  BodyFeasibilityOptions feasibility{outer_feasibility_options()};
   /// A start whose feet cannot stand where asked is moved to the nearest
   /// pose within this distance where they can (same yaw); < 0 = a quarter of
   /// the body length, 0 = never moved [m].
