@@ -173,6 +173,23 @@ BENCHMARK(BM_Connectivity)
     ->ArgNames({"medium", "blocked"})
     ->ArgsProduct({{0, 1}, {0, 1}})
     ->Unit(benchmark::kMillisecond);
+/// The whole planner refusing a goal behind the wall of feasibility_map (a
+/// wall of twice the step height across a 5 m × 3 m map): feasibility map,
+/// connectivity check, the retry over the whole map, and the message.
+void BM_PlanRefusal(benchmark::State& state) {
+  const int medium = static_cast<int>(state.range(0));
+  planners::PlanRequest q;
+  q.map = std::shared_ptr<const FootholdMap>(&feasibility_map(medium, 1), [](const auto*) {});
+  q.robot = robot_preset(medium != 0 ? "medium" : "small");
+  q.start = {1.0, 0.0, 0.0};
+  q.goal = {4.2, 0.0};
+  const planners::FootstepPlanner planner;
+  planners::PlanResult r;
+  for (auto _ : state) benchmark::DoNotOptimize(r = planner.plan(q));
+  state.SetLabel(std::string(planners::to_string(r.cause)));
+}
+BENCHMARK(BM_PlanRefusal)->ArgName("medium")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
 /// The step model as FootstepPlanner::plan makes it, on `map`, along +x from
 /// `start` for `length_m`.
 StepModel search_model(std::shared_ptr<const FootholdMap> map, const Eigen::Vector2d& start,
