@@ -6,6 +6,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(footfall_bench SHARED
   suite/src/suite.cpp
   suite/src/outputs.cpp
+  suite/src/runs_csv.cpp
   suite/src/stats.cpp
 )
 add_library(footfall::bench ALIAS footfall_bench)

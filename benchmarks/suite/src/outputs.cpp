@@ -34,16 +34,6 @@ using nlohmann::json;
 using planners::FailureCause;
 using planners::PlanStatus;
 
-constexpr std::array<std::string_view, 28> kColumns{
-    "run_id",       "suite",           "terrain",      "kind",
-    "difficulty",   "robot",           "feasible",     "pair",
-    "start_x",      "start_y",         "start_yaw",    "goal_x",
-    "goal_y",       "scorer",          "com_rule",     "seed",
-    "status",       "cause",           "steps",        "distance_to_goal_m",
-    "body_path_m",  "walked_m",        "min_margin_m", "mean_margin_m",
-    "search",       "expansions",      "time_total_s", "time_per_step_ms"};
-constexpr std::array<std::string_view, 2> kTiming{"time_total_s", "time_per_step_ms"};
-
 std::string fmt(double v, const char* format) {
   if (!std::isfinite(v)) return "";
   char buf[64];
@@ -180,48 +170,6 @@ std::string bar_chart(const std::string& title, const std::string& y_label,
   return img.png_bytes();
 }
 
-// ---- CSV -----------------------------------------------------------------------
-
-std::vector<std::string> split(const std::string& line, char sep) {
-  std::vector<std::string> v;
-  std::string cur;
-  for (char c : line) {
-    if (c == sep) {
-      v.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  v.push_back(cur);
-  return v;
-}
-
-double parse_double(const std::string& s, const std::string& where) {
-  if (s.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(s, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != s.size() || !std::isfinite(v)) throw Error(where + ": '" + s + "' is not a number");
-  return v;
-}
-
-long long parse_int(const std::string& s, const std::string& where) {
-  std::size_t used = 0;
-  long long v = 0;
-  try {
-    v = std::stoll(s, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (s.empty() || used != s.size() || v < 0) throw Error(where + ": '" + s + "' is not a count");
-  return v;
-}
-
 }  // namespace
 
 SuiteInfo SuiteInfo::of(const Suite& s) {
@@ -239,107 +187,6 @@ SuiteInfo SuiteInfo::of(const Suite& s) {
   i.body_path_planner = s.body_path_planner;
   i.total_runs = s.run_count();
   return i;
-}
-
-std::span<const std::string_view> csv_columns() { return kColumns; }
-std::span<const std::string_view> timing_columns() { return kTiming; }
-
-std::string runs_csv(const std::vector<RunRow>& rows) {
-  std::string out;
-  for (std::size_t i = 0; i < kColumns.size(); ++i)
-    out += std::string(i ? "," : "") + std::string(kColumns[i]);
-  out += "\n";
-  for (const RunRow& r : rows) {
-    const std::vector<std::string> f{std::to_string(r.run_id),
-                                     r.suite,
-                                     r.terrain,
-                                     r.kind,
-                                     fmt(r.difficulty, "%.2f"),
-                                     r.robot,
-                                     r.feasible ? "1" : "0",
-                                     std::to_string(r.pair),
-                                     fmt(r.start_goal.start.x(), "%.4f"),
-                                     fmt(r.start_goal.start.y(), "%.4f"),
-                                     fmt(r.start_goal.start.z(), "%.4f"),
-                                     fmt(r.start_goal.goal.x(), "%.4f"),
-                                     fmt(r.start_goal.goal.y(), "%.4f"),
-                                     r.scorer,
-                                     std::string(to_string(r.com_rule)),
-                                     std::to_string(r.seed),
-                                     std::string(planners::to_string(r.status)),
-                                     std::string(planners::to_string(r.cause)),
-                                     std::to_string(r.steps),
-                                     fmt(r.distance_to_goal_m, "%.4f"),
-                                     fmt(r.body_path_m, "%.4f"),
-                                     fmt(r.walked_m, "%.4f"),
-                                     fmt(r.min_margin_m, "%.6f"),
-                                     fmt(r.mean_margin_m, "%.6f"),
-                                     std::string(planners::to_string(r.search)),
-                                     std::to_string(r.expansions),
-                                     fmt(r.time_total_s, "%.6f"),
-                                     fmt(r.time_per_step_ms, "%.5f")};
-    for (std::size_t i = 0; i < f.size(); ++i) out += (i ? "," : "") + f[i];
-    out += "\n";
-  }
-  return out;
-}
-
-std::vector<RunRow> parse_runs_csv(const std::string& text, const std::string& what) {
-  std::istringstream in(text);
-  std::string line;
-  if (!std::getline(in, line)) throw Error(what + ": empty");
-  const auto header = split(line, ',');
-  if (header.size() != kColumns.size() ||
-      !std::equal(header.begin(), header.end(), kColumns.begin()))
-    throw Error(what + ": line 1: the header is not footfall's runs.csv header");
-  std::vector<RunRow> rows;
-  int n = 1;
-  while (std::getline(in, line)) {
-    ++n;
-    if (line.empty()) continue;
-    const auto f = split(line, ',');
-    const std::string where = what + ": line " + std::to_string(n);
-    if (f.size() != kColumns.size())
-      throw Error(where + ": " + std::to_string(f.size()) + " fields, expected " +
-                  std::to_string(kColumns.size()));
-    RunRow r;
-    try {
-      r.run_id = static_cast<std::size_t>(parse_int(f[0], where + ", run_id"));
-      r.suite = f[1];
-      r.terrain = f[2];
-      r.kind = f[3];
-      r.difficulty = parse_double(f[4], where + ", difficulty");
-      r.robot = f[5];
-      if (f[6] != "0" && f[6] != "1") throw Error(where + ", feasible: expected 0 or 1");
-      r.feasible = f[6] == "1";
-      r.pair = static_cast<int>(parse_int(f[7], where + ", pair"));
-      r.start_goal.start = {parse_double(f[8], where + ", start_x"),
-                            parse_double(f[9], where + ", start_y"),
-                            parse_double(f[10], where + ", start_yaw")};
-      r.start_goal.goal = {parse_double(f[11], where + ", goal_x"),
-                           parse_double(f[12], where + ", goal_y")};
-      r.scorer = f[13];
-      r.com_rule = com_rule_from_string(f[14]);
-      r.seed = static_cast<std::uint64_t>(parse_int(f[15], where + ", seed"));
-      r.status = planners::plan_status_from_string(f[16]);
-      r.cause = planners::failure_cause_from_string(f[17]);
-      r.steps = static_cast<int>(parse_int(f[18], where + ", steps"));
-      r.distance_to_goal_m = parse_double(f[19], where + ", distance_to_goal_m");
-      r.body_path_m = parse_double(f[20], where + ", body_path_m");
-      r.walked_m = parse_double(f[21], where + ", walked_m");
-      r.min_margin_m = parse_double(f[22], where + ", min_margin_m");
-      r.mean_margin_m = parse_double(f[23], where + ", mean_margin_m");
-      r.search = planners::footstep_search_from_string(f[24]);
-      r.expansions = static_cast<int>(parse_int(f[25], where + ", expansions"));
-      r.time_total_s = parse_double(f[26], where + ", time_total_s");
-      r.time_per_step_ms = parse_double(f[27], where + ", time_per_step_ms");
-    } catch (const Error& e) {
-      const std::string m = e.what();
-      throw Error(m.rfind(what, 0) == 0 ? m : where + ": " + m);
-    }
-    rows.push_back(std::move(r));
-  }
-  return rows;
 }
 
 // ---- summary -------------------------------------------------------------------
