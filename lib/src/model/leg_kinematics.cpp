@@ -40,23 +40,24 @@ std::optional<JointAngles> leg_inverse(const RobotModel& robot, const Eigen::Vec
   const double d2 = p_HF.x() * p_HF.x() + r2;
   const double reach = l1 + l2;
   if (!(d2 <= reach * reach) || r2 <= 0.0) return std::nullopt;  // also rejects NaN
-  const double abduction = std::atan2(p_HF.y(), -p_HF.z());
-  const double u = std::sqrt(r2);  // distance down the leg plane
-  const double v = -p_HF.x();      // backward component
+  // Each angle is checked against its limits as soon as it is known, so that
+  // a rejected foot skips the trigonometry after it.
+  const JointLimits& l = robot.limits;
+  JointAngles q;
+  q[0] = std::atan2(p_HF.y(), -p_HF.z());  // abduction
+  if (!clamp_into(l.abduction_min_rad, l.abduction_max_rad, q[0])) return std::nullopt;
   const double c = (d2 - l1 * l1 - l2 * l2) / (2.0 * l1 * l2);
   if (c > 1.0 || c < -1.0) return std::nullopt;
-  const double knee = -std::acos(c);
+  q[2] = -std::acos(c);  // knee
+  if (!clamp_into(l.knee_min_rad, l.knee_max_rad, q[2])) return std::nullopt;
   // flexion = atan2(v, u) − atan2(B, A) with B = l2·sin(knee), A = l1 + l2·cos(knee),
   // folded into one atan2 by the angle-difference identity.
+  const double u = std::sqrt(r2);  // distance down the leg plane
+  const double v = -p_HF.x();      // backward component
   const double B = -l2 * std::sqrt(1.0 - c * c);
   const double A = l1 + l2 * c;
-  const double flexion = std::atan2(v * A - u * B, u * A + v * B);
-  JointAngles q{abduction, flexion, knee};
-  const JointLimits& l = robot.limits;
-  if (!clamp_into(l.abduction_min_rad, l.abduction_max_rad, q[0]) ||
-      !clamp_into(l.flexion_min_rad, l.flexion_max_rad, q[1]) ||
-      !clamp_into(l.knee_min_rad, l.knee_max_rad, q[2]))
-    return std::nullopt;
+  q[1] = std::atan2(v * A - u * B, u * A + v * B);
+  if (!clamp_into(l.flexion_min_rad, l.flexion_max_rad, q[1])) return std::nullopt;
   return q;
 }
 
