@@ -24,6 +24,9 @@ bool has_joints(FeatureSet set) { return set == FeatureSet::kSeed35; }
 /// Index of the first feature after the joint block.
 int tail_start(FeatureSet set) { return has_joints(set) ? 29 : 17; }
 
+/// 1 − cos x; exactly 0 for x = ±0 (cos ±0 = 1) without the call: a level body.
+double one_minus_cos(double x) { return x == 0.0 ? 0.0 : 1.0 - std::cos(x); }
+
 }  // namespace
 
 std::string_view to_string(FeatureSet set) { return kTable.name(set); }
@@ -95,9 +98,9 @@ std::string feature_name(FeatureSet set, int i) {
 void compute_features(FeatureSet set, const State& s, FeatureVector& out) {
   out.resize(feature_dimension(set));
   const BodyPose& body = s.stance.body;
-  out[0] = 1.0 - std::cos(body.roll_rad);
-  out[1] = 1.0 - std::cos(body.pitch_rad);
-  out[2] = 1.0 - std::cos(s.yaw_error_rad);
+  out[0] = one_minus_cos(body.roll_rad);
+  out[1] = one_minus_cos(body.pitch_rad);
+  out[2] = one_minus_cos(s.yaw_error_rad);
   out[3] = s.e1_m;
   out[4] = s.e2_rad;
   double mean_z = 0.0;

@@ -63,12 +63,6 @@ RobotModel large_preset() {
 
 }  // namespace
 
-Eigen::Vector2d RobotModel::hip_B(Leg leg) const {
-  const double sx = (leg == Leg::kLF || leg == Leg::kRF) ? 0.5 : -0.5;
-  const double sy = (leg == Leg::kLF || leg == Leg::kLH) ? 0.5 : -0.5;
-  return {sx * body_length_m, sy * body_width_m};
-}
-
 void RobotModel::validate() const {
   check_length(body_length_m, "body_length_m");
   check_length(body_width_m, "body_width_m");

@@ -34,7 +34,11 @@ struct RobotModel {
   JointLimits limits{};
 
   /// Hip of `leg` in the body frame B (x forward, y left) [m].
-  Eigen::Vector2d hip_B(Leg leg) const;
+  Eigen::Vector2d hip_B(Leg leg) const {
+    const double sx = (leg == Leg::kLF || leg == Leg::kRF) ? 0.5 : -0.5;
+    const double sy = (leg == Leg::kLF || leg == Leg::kLH) ? 0.5 : -0.5;
+    return {sx * body_length_m, sy * body_width_m};
+  }
   /// Thigh plus shank [m].
   double leg_length_m() const { return thigh_length_m + shank_length_m; }
   /// @throws Error naming the field when a length is not positive and finite,
