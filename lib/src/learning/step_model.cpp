@@ -64,18 +64,21 @@ bool StepModel::shift_com(const std::array<Eigen::Vector3d, 4>& feet, Leg next_l
   State& next = out.next;
   next.stance.p_WF = feet;
   next.stance.next_leg = next_leg;
-  next.stance.body = body_following_feet(config_.robot, feet, from_xy);
+  // heading = (cos yaw, sin yaw): the same numbers rotation_rpy and heading_of
+  // would compute (with zero pitch, R's first column is exactly them).
+  Eigen::Vector2d heading;
+  next.stance.body = body_following_feet(config_.robot, feet, from_xy, heading);
   next.R_WB =
-      rotation_rpy(next.stance.body.roll_rad, next.stance.body.pitch_rad, next.stance.body.yaw_rad);
+      rotation_rpy(next.stance.body.roll_rad, next.stance.body.pitch_rad, heading.x(), heading.y());
   const auto reachable_at = [&](const Eigen::Vector2d& xy) {  // a probe: no joint angles
     next.stance.body.p_WB.head<2>() = xy;
     return legs_reach(next.stance, next.R_WB);
   };
+  double longest2 = 0.0;  // of the last solve: what reach slack needs
   const auto solve_at = [&](const Eigen::Vector2d& xy) {
     next.stance.body.p_WB.head<2>() = xy;
-    return solve_legs(config_.robot, next.stance, next.R_WB, next.q);
+    return solve_legs(config_.robot, next.stance, next.R_WB, next.q, longest2);
   };
-  const Eigen::Vector2d heading = heading_of(next.stance.body, next.R_WB);
   Eigen::Vector2d target;
   out.refine_fell_back = false;
   if (config_.com_rule == ComRule::kRefine && pass == StepPass::kFull) {
@@ -121,7 +124,7 @@ bool StepModel::shift_com(const std::array<Eigen::Vector3d, 4>& feet, Leg next_l
     }
   }
   complete_state(path_, next);
-  next.reach_slack = reach_slack(config_.robot, next);
+  next.reach_slack = reach_slack_of(config_.robot, longest2);
   return true;
 }
 

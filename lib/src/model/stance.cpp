@@ -37,10 +37,19 @@ Eigen::Vector2d plane_slope(const std::array<Eigen::Vector3d, 4>& p) {
   return coeff.head<2>();
 }
 
+/// atan(x), with ±0 returned as it is (as atan does) without the call: level feet.
+double atan_or_zero(double x) { return x == 0.0 ? x : std::atan(x); }
+
 }  // namespace
 
 BodyPose body_following_feet(const RobotModel& robot, const std::array<Eigen::Vector3d, 4>& p_WF,
                              const Eigen::Vector2d& p_W_com_xy) {
+  Eigen::Vector2d heading;
+  return body_following_feet(robot, p_WF, p_W_com_xy, heading);
+}
+
+BodyPose body_following_feet(const RobotModel& robot, const std::array<Eigen::Vector3d, 4>& p_WF,
+                             const Eigen::Vector2d& p_W_com_xy, Eigen::Vector2d& heading) {
   const Eigen::Vector3d front = 0.5 * (p_WF[index(Leg::kLF)] + p_WF[index(Leg::kRF)]);
   const Eigen::Vector3d hind = 0.5 * (p_WF[index(Leg::kLH)] + p_WF[index(Leg::kRH)]);
   BodyPose pose;
@@ -50,8 +59,9 @@ BodyPose body_following_feet(const RobotModel& robot, const std::array<Eigen::Ve
   const double s = std::sin(pose.yaw_rad);
   const double slope_forward = g.x() * c + g.y() * s;
   const double slope_left = -g.x() * s + g.y() * c;
-  pose.pitch_rad = -std::atan(slope_forward);  // ground rising ahead: nose up (negative pitch)
-  pose.roll_rad = std::atan(slope_left);       // ground rising to the left: left side up
+  pose.pitch_rad = -atan_or_zero(slope_forward);  // ground rising ahead: nose up (negative pitch)
+  pose.roll_rad = atan_or_zero(slope_left);       // ground rising to the left: left side up
+  heading = {c, s};
   const double mean_z = 0.25 * (p_WF[0].z() + p_WF[1].z() + p_WF[2].z() + p_WF[3].z());
   pose.p_WB = {p_W_com_xy.x(), p_W_com_xy.y(), mean_z + robot.nominal_height_m};
   return pose;

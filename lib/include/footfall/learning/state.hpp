@@ -63,10 +63,18 @@ bool make_state_into(const RobotModel& robot, const ReferencePath& path, const S
 /// stretched leg is from full extension (1 = foot at the hip, 0 = straight).
 double reach_slack(const RobotModel& robot, const State& s);
 
+/// reach_slack from the largest squared hip→foot distance of the legs [m²].
+double reach_slack_of(const RobotModel& robot, double longest_reach2);
+
 /// Joint angles of every leg of `stance` with body orientation `R_WB`; false
 /// when a leg is out of reach (then `q` is partly written).
 bool solve_legs(const RobotModel& robot, const Stance& stance, const Eigen::Matrix3d& R_WB,
                 std::array<JointAngles, 4>& q);
+
+/// The same, also giving the largest squared hip→foot distance of the four
+/// legs [m²] (what reach_slack_of takes), written once every leg is in reach.
+bool solve_legs(const RobotModel& robot, const Stance& stance, const Eigen::Matrix3d& R_WB,
+                std::array<JointAngles, 4>& q, double& longest_reach2);
 
 /// Fills the support, path projection and direction errors of `out` from its
 /// stance (the rest of the state must already be set).
@@ -74,5 +82,8 @@ void complete_state(const ReferencePath& path, State& out);
 
 /// R = Rz(yaw)·Ry(pitch)·Rx(roll), built from sines and cosines.
 Eigen::Matrix3d rotation_rpy(double roll_rad, double pitch_rad, double yaw_rad);
+
+/// The same, with cos yaw and sin yaw already known.
+Eigen::Matrix3d rotation_rpy(double roll_rad, double pitch_rad, double cos_yaw, double sin_yaw);
 
 }  // namespace footfall

@@ -40,6 +40,11 @@ struct Stance {
 BodyPose body_following_feet(const RobotModel& robot, const std::array<Eigen::Vector3d, 4>& p_WF,
                              const Eigen::Vector2d& p_W_com_xy);
 
+/// The same, also giving `heading` = (cos yaw, sin yaw) of the pose, so that a
+/// caller need not evaluate them again.
+BodyPose body_following_feet(const RobotModel& robot, const std::array<Eigen::Vector3d, 4>& p_WF,
+                             const Eigen::Vector2d& p_W_com_xy, Eigen::Vector2d& heading);
+
 /// Feet under the hips of a body at (x, y, yaw) on ground height `ground_z`,
 /// COM at the stance centre, `first_leg` to lift next.
 Stance nominal_stance(const RobotModel& robot, const Eigen::Vector2d& p_W_xy, double yaw_rad,
