@@ -35,27 +35,51 @@ ReferencePath ReferencePath::straight(const Eigen::Vector2d& start, double yaw_r
   return ReferencePath({start, start + length_m * dir});
 }
 
+namespace {
+
+using Points = std::vector<Eigen::Vector2d>;
+
+/// Parameter in [0, 1] of the point of segment i of `pts` nearest `p`.
+double segment_parameter(const Points& pts, std::size_t i, const Eigen::Vector2d& p) {
+  const Eigen::Vector2d a = pts[i];
+  const Eigen::Vector2d ab = pts[i + 1] - a;
+  return std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+}
+
+/// Point of segment i of `pts` at parameter t.
+Eigen::Vector2d point_on_segment(const Points& pts, std::size_t i, double t) {
+  const Eigen::Vector2d a = pts[i];
+  return a + t * (pts[i + 1] - a);
+}
+
+}  // namespace
+
 PathProjection ReferencePath::project(const Eigen::Vector2d& p) const {
-  PathProjection best;
+  // Find the nearest segment first (the first one on a tie), then fill in the
+  // projection once: no square roots for segments that are later beaten.
+  std::size_t best_i = points_.size();
+  double best_t = 0.0;
   double best_d2 = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i + 1 < points_.size(); ++i) {
-    const Eigen::Vector2d a = points_[i];
-    const Eigen::Vector2d ab = points_[i + 1] - a;
-    const double len2 = ab.squaredNorm();
-    const double t = std::clamp((p - a).dot(ab) / len2, 0.0, 1.0);
-    const Eigen::Vector2d q = a + t * ab;
-    const double d2 = (p - q).squaredNorm();
+    const double t = segment_parameter(points_, i, p);
+    const double d2 = (p - point_on_segment(points_, i, t)).squaredNorm();
     if (d2 < best_d2) {
       best_d2 = d2;
-      const double len = std::sqrt(len2);
-      const double cross = ab.x() * (p - a).y() - ab.y() * (p - a).x();
-      best.point = q;
-      best.arclength_m = cumulative_[i] + t * len;
-      best.distance_m = std::sqrt(d2);
-      best.signed_distance_m = cross >= 0.0 ? best.distance_m : -best.distance_m;
-      best.tangent_yaw_rad = segment_yaw_[i];
+      best_i = i;
+      best_t = t;
     }
   }
+  PathProjection best;
+  if (best_i == points_.size()) return best;  // only for a NaN query point
+  const Eigen::Vector2d a = points_[best_i];
+  const Eigen::Vector2d ab = points_[best_i + 1] - a;
+  const double len = std::sqrt(ab.squaredNorm());
+  const double cross = ab.x() * (p - a).y() - ab.y() * (p - a).x();
+  best.point = point_on_segment(points_, best_i, best_t);
+  best.arclength_m = cumulative_[best_i] + best_t * len;
+  best.distance_m = std::sqrt(best_d2);
+  best.signed_distance_m = cross >= 0.0 ? best.distance_m : -best.distance_m;
+  best.tangent_yaw_rad = segment_yaw_[best_i];
   return best;
 }
 
