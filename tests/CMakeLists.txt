@@ -27,6 +27,7 @@ add_executable(footfall_core_tests
   lib/policy_test.cpp
   lib/trainer_test.cpp
   lib/weights_io_test.cpp
+  lib/io_limits_test.cpp
   lib/report_experiment_test.cpp
 )
 target_link_libraries(footfall_core_tests PRIVATE footfall::core footfall_test_support
@@ -39,6 +40,7 @@ add_executable(footfall_terrain_tests
   terrain/generators_test.cpp
   terrain/manifest_test.cpp
   terrain/real_map_footholds_test.cpp
+  terrain/limits_test.cpp
 )
 target_link_libraries(footfall_terrain_tests PRIVATE footfall::terrain footfall_test_support
                       nlohmann_json::nlohmann_json

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <exception>
 #include <iostream>
+#include <new>
 #include <span>
 #include <string>
 
@@ -72,10 +73,19 @@ int main(int argc, char** argv) {
   try {
     return run(argc, argv);
   } catch (const footfall::Error& e) {
-    std::fprintf(stderr, "footfall: error: %s\n", e.what());
+    std::fprintf(stderr, "footfall: error: %s\n",
+                 footfall::printable(e.what(), footfall::kMaxMessageBytes).c_str());
+    return 2;
+  } catch (const std::bad_alloc&) {
+    // Every input size is checked against a limit before allocating; this is
+    // the backstop for a machine with less memory than those limits allow.
+    std::fprintf(stderr,
+                 "footfall: error: out of memory: the input needs more memory than is "
+                 "available (the size limits are in docs/robustness.md)\n");
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "footfall: internal error: %s\n", e.what());
+    std::fprintf(stderr, "footfall: internal error: %s\n",
+                 footfall::printable(e.what(), footfall::kMaxMessageBytes).c_str());
     return 1;
   }
 }

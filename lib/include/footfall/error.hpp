@@ -17,6 +17,18 @@ class Error : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// `text` made safe to print: control bytes, escape codes and invalid UTF-8
+/// become `\xNN` and text over `max_bytes` is cut with a note of its full
+/// length. Applying it twice changes nothing more. Every user-supplied name
+/// echoed into a message goes through this.
+std::string printable(std::string_view text, std::size_t max_bytes = 200);
+
+/// printable(text) in single quotes: `'name'`.
+std::string quote_name(std::string_view text);
+
+/// The longest message footfall prints; longer ones are cut (printable()).
+inline constexpr std::size_t kMaxMessageBytes = 2000;
+
 namespace detail {
 
 /// Splits "a, b, c" (the stringised macro arguments) at top-level commas.

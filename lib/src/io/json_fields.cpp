@@ -33,6 +33,18 @@ long long JsonFields::integer(const char* key) const {
   return v.get<long long>();
 }
 
+int JsonFields::int_in(const char* key, int lo, int hi) const {
+  const auto& v = at(key);
+  if (v.is_number_unsigned() && v.get<unsigned long long>() > static_cast<unsigned long long>(hi))
+    fail(std::string("'") + key + "' " + v.dump() + " is outside " + std::to_string(lo) + ".." +
+         std::to_string(hi));
+  const long long x = integer(key);
+  if (x < lo || x > hi)
+    fail(std::string("'") + key + "' " + std::to_string(x) + " is outside " + std::to_string(lo) +
+         ".." + std::to_string(hi));
+  return static_cast<int>(x);
+}
+
 bool JsonFields::boolean(const char* key) const {
   const auto& v = at(key);
   if (!v.is_boolean()) fail(std::string("'") + key + "' is not true or false");

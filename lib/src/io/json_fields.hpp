@@ -15,6 +15,8 @@ class JsonFields {
   const nlohmann::json& at(const char* key) const;
   double number(const char* key) const;      ///< finite number
   long long integer(const char* key) const;  ///< whole number
+  /// A whole number in [lo, hi], for an int field: never truncated.
+  int int_in(const char* key, int lo, int hi) const;
   bool boolean(const char* key) const;
   std::string string(const char* key) const;
   JsonFields object(const char* key) const;

@@ -1,6 +1,7 @@
 #include "footfall/learning/weights_io.hpp"
 
 #include <charconv>
+#include <limits>
 
 #include <nlohmann/json.hpp>
 
@@ -80,9 +81,9 @@ TrainOptions training_from_json(const JsonFields& f, FeatureSet set, Scaling sca
   t.alpha = f.number("alpha");
   t.gamma = f.number("gamma");
   t.epsilon = f.number("epsilon");
-  t.trajectories = static_cast<int>(f.integer("trajectories"));
+  t.trajectories = f.int_in("trajectories", 0, std::numeric_limits<int>::max());
   t.max_transitions = f.integer("max_transitions");
-  t.step_cap = static_cast<int>(f.integer("step_cap"));
+  t.step_cap = f.int_in("step_cap", 0, std::numeric_limits<int>::max());
   const auto& seed = f.at("seed");
   if (!seed.is_number_unsigned()) f.fail("'seed' is not a non-negative whole number");
   t.seed = seed.get<std::uint64_t>();
@@ -152,8 +153,9 @@ WeightsFile weights_from_json(const std::string& text, const std::string& source
   WeightsFile w{ValueFunction(set, std::move(scaling), weights)};
   w.robot = robot_from_json(f.object("robot"));
   const JsonFields g = f.object("grid");
-  w.grid = ActionGrid{static_cast<int>(g.integer("columns")), static_cast<int>(g.integer("rows")),
-                      static_cast<int>(g.integer("first_row")), g.number("cell_m")};
+  constexpr int kBig = std::numeric_limits<int>::max();
+  w.grid = ActionGrid{g.int_in("columns", -kBig, kBig), g.int_in("rows", -kBig, kBig),
+                      g.int_in("first_row", -kBig, kBig), g.number("cell_m")};
   try {
     w.grid.validate();
   } catch (const Error& e) {
@@ -220,7 +222,7 @@ void save_weights(const std::string& path, const WeightsFile& w) {
 }
 
 WeightsFile load_weights(const std::string& path) {
-  const std::string text = io::read_file(path, "weights file");
+  const std::string text = io::read_file(path, "weights file", io::kMaxSmallInputBytes);
   return weights_from_json(text, "weights file '" + path + "'");
 }
 
@@ -235,18 +237,19 @@ void save_checkpoint(const std::string& path, const Checkpoint& c) {
 
 Checkpoint load_checkpoint(const std::string& path) {
   const std::string source = "checkpoint '" + path + "'";
-  const std::string text = io::read_file(path, "checkpoint");
+  const std::string text = io::read_file(path, "checkpoint", io::kMaxSmallInputBytes);
   const json j = io::parse_json(text, source);
   Checkpoint c{weights_from_json(text, source), 0, {}, {}};
   const JsonFields f(j, source);
   const JsonFields k = f.object("checkpoint");
-  c.episodes_done = static_cast<int>(k.integer("episodes_done"));
-  if (c.episodes_done < 0 || c.episodes_done > c.weights.training.trajectories)
-    k.fail("episodes_done " + std::to_string(c.episodes_done) + " is outside 0.." +
-           std::to_string(c.weights.training.trajectories));
+  c.episodes_done = k.int_in("episodes_done", 0, c.weights.training.trajectories);
   const Eigen::VectorXd steps = k.vector("episode_steps", c.episodes_done);
-  for (Eigen::Index i = 0; i < steps.size(); ++i)
+  for (Eigen::Index i = 0; i < steps.size(); ++i) {
+    if (!(steps[i] >= 0.0 && steps[i] <= std::numeric_limits<int>::max()))
+      k.fail("'episode_steps'[" + std::to_string(i) + "] is outside 0.." +
+             std::to_string(std::numeric_limits<int>::max()));
     c.episode_steps.push_back(static_cast<int>(steps[i]));
+  }
   const json& rng = k.at("rng_state");
   if (!rng.is_array() || rng.size() != 4) k.fail("'rng_state' must hold 4 numbers as text");
   for (std::size_t i = 0; i < 4; ++i) {
