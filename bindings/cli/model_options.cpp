@@ -14,9 +14,9 @@ constexpr double kFlatPathLength_m = 1000.0;
 constexpr double kEdgeInset_m = 0.4;  // default start and goal distance from the map's x edges
 }  // namespace
 
-std::vector<OptionSpec> sample_option_specs() {
+std::vector<OptionSpec> sample_option_specs(const std::string& default_cell) {
   return {
-      {"cell", "M", "foothold cell size [m] (default: the robot's action-grid cell)", ""},
+      {"cell", "M", "foothold cell size [m] (default: " + default_cell + ")", ""},
       {"clearance", "M", "free height a surface needs above it to be walkable [m]", "0.35"},
       {"max-surface-z", "M", "ignore surfaces above this height (a ceiling's top) [m]", ""},
   };

@@ -19,7 +19,9 @@ namespace footfall::cli {
 std::vector<OptionSpec> model_option_specs(const std::string& default_com);
 
 /// --cell, --clearance, --max-surface-z: how a terrain is sampled into footholds.
-std::vector<OptionSpec> sample_option_specs();
+/// @param default_cell says what --cell defaults to where it is not given.
+std::vector<OptionSpec> sample_option_specs(
+    const std::string& default_cell = "the robot's action-grid cell");
 /// The sampling options the flags give, with `robot`'s foothold thresholds.
 terrain::SampleOptions sample_options(const Args& args, double default_cell_m,
                                       const RobotModel& robot = RobotModel{});

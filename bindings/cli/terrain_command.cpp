@@ -230,9 +230,20 @@ int import(std::span<char* const> argv) {
   return 0;
 }
 
+/// Runs `f`, putting `file` in front of a sampling error's message (the
+/// sampler does not know which file its octree came from).
+template <typename F>
+auto naming_file(const std::string& file, F f) {
+  try {
+    return f();
+  } catch (const Error& e) {
+    throw Error("terrain " + quote_name(file) + ": " + e.what());
+  }
+}
+
 int info(std::span<char* const> argv) {
   const std::string file = take_file(argv, "info");
-  std::vector<OptionSpec> specs = sample_option_specs();
+  std::vector<OptionSpec> specs = sample_option_specs("the octree's resolution");
   specs.push_back({"json", "", "print JSON instead of text", ""});
   Args a("footfall terrain info FILE [--json]",
          "Summarises a terrain file and the footholds it samples into.", std::move(specs));
@@ -242,14 +253,14 @@ int info(std::span<char* const> argv) {
     return 0;
   }
   const terrain::Terrain t = load_terrain_file(file);
-  const FootholdMap map = t.sample(sample_options(a, 0.0));
+  const FootholdMap map = naming_file(file, [&] { return t.sample(sample_options(a, 0.0)); });
   print_info(file, t, map, a.flag("json"));
   return 0;
 }
 
 int sample(std::span<char* const> argv) {
   const std::string file = take_file(argv, "sample");
-  std::vector<OptionSpec> specs = sample_option_specs();
+  std::vector<OptionSpec> specs = sample_option_specs("the octree's resolution");
   specs.push_back(
       {"out", "FILE", "a .csv table of cells, a .pgm 16-bit height image or a .png picture", ""});
   specs.push_back({"png", "FILE", "also draw the footholds here (PNG)", ""});
@@ -266,7 +277,7 @@ int sample(std::span<char* const> argv) {
     throw Error("option '--out': '" + out + "' must end in .csv, .pgm or .png");
   const terrain::Terrain t = load_terrain_file(file);
   const terrain::SampleOptions so = sample_options(a, 0.0);
-  const HeightGrid heights = t.heights(so);
+  const HeightGrid heights = naming_file(file, [&] { return t.heights(so); });
   const FootholdMap map = FootholdMap::from_heights(heights, so.foothold, file);
   if (out.ends_with(".csv")) write_cells_csv(out, map);
   if (out.ends_with(".pgm")) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <initializer_list>
 #include <numbers>
 #include <string>
@@ -112,11 +113,15 @@ void GeneratorOptions::validate() const {
   if (!(start_pad_m >= 0.0) || !(feature > 0.0))
     throw Error("terrain generator: start_pad_m " + std::to_string(start_pad_m) +
                 " leaves no room for the feature on a " + std::to_string(length_m) + " m terrain");
-  if (length_m / cell_m > 1e5 || width_m / cell_m > 1e5)
-    throw Error("terrain generator: more than 100000 cells along a side");
-  if ((length_m / cell_m) * (width_m / cell_m) > kMaxCells)
-    throw Error("terrain generator: length_m × width_m / cell_m² is more than " +
-                std::to_string(static_cast<long long>(kMaxCells)) + " cells");
+  const double cells = (length_m / cell_m) * (width_m / cell_m);
+  if (length_m / cell_m > 1e5 || width_m / cell_m > 1e5 || cells > kMaxCells) {
+    char text[300];
+    std::snprintf(text, sizeof text,
+                  "terrain generator: length_m x width_m / cell_m²: a %g m x %g m terrain of %g m "
+                  "cells has %.4g cells, over the limit of %.0f cells (and 100000 along a side)",
+                  length_m, width_m, cell_m, cells, kMaxCells);
+    throw Error(text);
+  }
   using K = TerrainKind;
   check_override(*this, step_height_m, "step_height_m", 1.0,
                  {K::kRisers, K::kPlatforms, K::kCinderBlocks, K::kWall});

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -211,7 +212,7 @@ void write_csv_heightmap(const std::string& path, const HeightGrid& g) {
 }
 
 HeightGrid read_ihmc_heightmap(const std::string& path) {
-  const std::string text = io::read_file(path, "IHMC height map");
+  const std::string text = io::read_file(path, "IHMC height map");  // under kMaxInputBytes
   const auto fail = [&](const std::string& what) -> void {
     throw Error("IHMC height map '" + path + "': " + what);
   };
@@ -233,8 +234,17 @@ HeightGrid read_ihmc_heightmap(const std::string& path) {
   const double cx = number("grid_center_x"), cy = number("grid_center_y");
   const double ground = number("estimated_ground_height");
   if (!(res > 0.0)) fail("xy_resolution must be positive, got " + std::to_string(res));
-  if (!(size > 0.0) || size / res > 1e5)
-    fail("grid_size_xy " + std::to_string(size) + " is not a sensible grid size");
+  if (!(size > 0.0)) fail("grid_size_xy must be positive, got " + std::to_string(size));
+  // N = 2·round(size / (2 res)) + 1 cells a side, checked before it is an integer.
+  const double side = 2.0 * std::round(size / (2.0 * res)) + 1.0;
+  if (!(side * side <= static_cast<double>(kMaxIhmcCells))) {
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "grid_size_xy %g at xy_resolution %g makes %.6g x %.6g cells, over the limit "
+                  "of %zu cells",
+                  size, res, side, side, kMaxIhmcCells);
+    fail(text);
+  }
   if (!m.contains("keys") || !m.at("keys").is_array() || !m.contains("heights") ||
       !m.at("heights").is_array())
     fail("missing arrays 'keys' and 'heights'");

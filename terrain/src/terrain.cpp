@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <vector>
 
@@ -86,42 +87,146 @@ void check_full_octree(const std::string& path, const std::string& bytes) {
         " nodes, the header says " + std::to_string(size));
 }
 
-std::unique_ptr<octomap::OcTree> read_tree(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw Error("octree file '" + path + "': no such file");
-  if (std::filesystem::file_size(path, ec) == 0)
-    throw Error("octree file '" + path + "': file is empty");
-  std::unique_ptr<octomap::OcTree> tree;
-  if (path.ends_with(".bt")) {
-    tree = std::make_unique<octomap::OcTree>(0.1);
-    // readBinary reports damage with `false` but may leave the tree half
-    // filled: the tree is discarded then, never returned.
-    if (!tree->readBinary(path))
-      throw Error("octree file '" + path +
-                  "': not a readable binary octree (.bt): bad header, "
-                  "truncated or damaged data");
-  } else if (path.ends_with(".ot")) {
-    const std::string bytes = io::read_file(path, "octree file");
-    check_full_octree(path, bytes);
-    std::istringstream in(bytes, std::ios::binary);
-    std::unique_ptr<octomap::AbstractOcTree> abstract(octomap::AbstractOcTree::read(in));
-    if (!abstract) throw Error("octree file '" + path + "': not a readable octree (.ot)");
-    auto* occupancy = dynamic_cast<octomap::OcTree*>(abstract.get());
-    if (occupancy == nullptr)
-      throw Error("octree file '" + path + "': holds a " + abstract->getTreeType() +
-                  ", not an occupancy OcTree");
-    abstract.release();
-    tree.reset(occupancy);
-  } else {
-    throw Error("octree file '" + path + "': unknown extension (expected .bt or .ot)");
+/// Refuses a resolution outside [kMinResolutionM, kMaxResolutionM] before
+/// OctoMap builds anything from it: a tiny one makes sampling take days, a
+/// huge one overflows the bounds.
+void check_resolution(const std::string& path, double res) {
+  if (res >= kMinResolutionM && res <= kMaxResolutionM) return;
+  std::ostringstream m;
+  m << "octree file " << quote_name(path) << ": resolution " << res
+    << " m is outside the supported " << kMinResolutionM << ".." << kMaxResolutionM << " m";
+  throw Error(m.str());
+}
+
+/// The value of the header line `key value` (before the `data` line), read
+/// from `bytes`; `pos` ends just after the `data` line. @throws Error when
+/// the header has no `data` line or the first line is not `first`.
+std::map<std::string, std::string> read_header(const std::string& path, const std::string& bytes,
+                                               std::string_view first, std::size_t& pos,
+                                               const char* kind) {
+  const auto bad = [&](const std::string& what) {
+    throw Error("octree file " + quote_name(path) + ": not a readable " + kind + ": " + what);
+  };
+  std::map<std::string, std::string> fields;
+  pos = 0;
+  for (int line_no = 0;; ++line_no) {
+    const std::size_t end = bytes.find('\n', pos);
+    if (end == std::string::npos) bad("bad header, truncated or damaged data");
+    std::string_view line(bytes.data() + pos, end - pos);
+    pos = end + 1;
+    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+    if (line_no == 0 && line.rfind(first, 0) != 0) bad("bad header, wrong first line");
+    if (line == "data") return fields;
+    const std::size_t space = line.find(' ');
+    if (!line.starts_with('#') && space != std::string_view::npos)
+      fields[std::string(line.substr(0, space))] = std::string(line.substr(space + 1));
   }
-  if (tree->getNumLeafNodes() == 0) throw Error("octree file '" + path + "': the octree is empty");
-  const double res = tree->getResolution();
-  if (!(res > 0.0) || !std::isfinite(res))
-    throw Error("octree file '" + path + "': resolution " + std::to_string(res) +
-                " is not positive");
+}
+
+/// The resolution a header declares. @throws Error when it is missing, not a
+/// number or outside the supported range.
+double header_resolution(const std::string& path, const std::map<std::string, std::string>& h) {
+  const auto it = h.find("res");
+  if (it == h.end()) throw Error("octree file " + quote_name(path) + ": the header has no 'res'");
+  char* end = nullptr;
+  const double res = std::strtod(it->second.c_str(), &end);
+  if (end == it->second.c_str() || *end != '\0')
+    throw Error("octree file " + quote_name(path) + ": resolution " + quote_name(it->second) +
+                " is not a number");
+  check_resolution(path, res);
+  return res;
+}
+
+/// Checks a binary (.bt) file's node stream before OctoMap reads it, as
+/// check_full_octree does for .ot: every node is two bytes of 2-bit child
+/// codes (11 = a child with children, read next, depth-first). OctoMap does
+/// not notice a stream cut by a byte or two.
+void check_binary_octree(const std::string& path, const std::string& bytes, std::size_t pos) {
+  const auto bad = [&](const std::string& what) {
+    throw Error("octree file " + quote_name(path) +
+                ": not a readable binary octree (.bt): truncated or damaged data (" + what + ")");
+  };
+  constexpr int kMaxDepth = 16;
+  std::vector<std::pair<int, unsigned>> stack;  // (depth, inner children still to visit)
+  int depth = 0;
+  while (true) {
+    if (bytes.size() - pos < 2) bad("the node stream ends early");
+    const auto lo = static_cast<unsigned char>(bytes[pos]);
+    const auto hi = static_cast<unsigned char>(bytes[pos + 1]);
+    pos += 2;
+    unsigned inner = 0;
+    for (unsigned i = 0; i < 4; ++i) {
+      if (((lo >> (2 * i)) & 3U) == 3U) inner |= 1U << i;
+      if (((hi >> (2 * i)) & 3U) == 3U) inner |= 1U << (i + 4);
+    }
+    if (inner != 0) {
+      if (depth >= kMaxDepth) bad("a leaf with children");
+      stack.emplace_back(depth, inner);
+    }
+    while (!stack.empty() && stack.back().second == 0) stack.pop_back();
+    if (stack.empty()) break;
+    unsigned& rest = stack.back().second;
+    rest &= rest - 1;
+    depth = stack.back().first + 1;
+  }
+}
+
+std::unique_ptr<octomap::OcTree> read_binary_tree(const std::string& path,
+                                                  const std::string& bytes) {
+  std::size_t pos = 0;
+  const auto header =
+      read_header(path, bytes, "# Octomap OcTree binary file", pos, "binary octree (.bt)");
+  // The id is OctoMap's to judge: a ColorOcTree's .bt has the same binary stream.
+  header_resolution(path, header);
+  check_binary_octree(path, bytes, pos);
+  auto tree = std::make_unique<octomap::OcTree>(0.1);
+  std::istringstream in(bytes, std::ios::binary);
+  // readBinary reports damage with `false` but may leave the tree half
+  // filled: the tree is discarded then, never returned.
+  if (!tree->readBinary(in))
+    throw Error("octree file " + quote_name(path) +
+                ": not a readable binary octree (.bt): bad header, truncated or damaged data");
   return tree;
+}
+
+std::unique_ptr<octomap::OcTree> read_full_tree(const std::string& path, const std::string& bytes) {
+  std::size_t pos = 0;
+  header_resolution(path, read_header(path, bytes, "# Octomap OcTree file", pos, "octree (.ot)"));
+  check_full_octree(path, bytes);
+  std::istringstream in(bytes, std::ios::binary);
+  std::unique_ptr<octomap::AbstractOcTree> abstract(octomap::AbstractOcTree::read(in));
+  if (!abstract) throw Error("octree file " + quote_name(path) + ": not a readable octree (.ot)");
+  auto* occupancy = dynamic_cast<octomap::OcTree*>(abstract.get());
+  if (occupancy == nullptr)
+    throw Error("octree file " + quote_name(path) + ": holds a " +
+                quote_name(abstract->getTreeType()) + ", not an occupancy OcTree");
+  abstract.release();
+  return std::unique_ptr<octomap::OcTree>(occupancy);
+}
+
+std::unique_ptr<octomap::OcTree> read_tree(const std::string& path) {
+  const bool bt = path.ends_with(".bt");
+  if (!bt && !path.ends_with(".ot"))
+    throw Error("octree file " + quote_name(path) + ": unknown extension (expected .bt or .ot)");
+  const std::string bytes = io::read_file(path, "octree file");
+  if (bytes.empty()) throw Error("octree file " + quote_name(path) + ": file is empty");
+  std::unique_ptr<octomap::OcTree> tree =
+      bt ? read_binary_tree(path, bytes) : read_full_tree(path, bytes);
+  if (tree->getNumLeafNodes() == 0)
+    throw Error("octree file " + quote_name(path) + ": the octree is empty");
+  check_resolution(path, tree->getResolution());
+  return tree;
+}
+
+/// Refuses a sampling grid of nx × ny columns over kMaxSampleColumns before
+/// any work (and before the counts are converted to int).
+void check_sample_size(double nx, double ny, double cell_m) {
+  if (nx * ny <= static_cast<double>(kMaxSampleColumns)) return;
+  std::ostringstream m;
+  m.precision(15);
+  m << "terrain sample: a " << nx << " x " << ny << " grid of " << cell_m
+    << " m cells is over the limit of " << kMaxSampleColumns << " columns; use a coarser cell";
+  throw Error(m.str());
 }
 
 /// An occupied z-interval of one grid column.
@@ -285,10 +390,11 @@ HeightGrid Terrain::heights(const SampleOptions& options) const {
   // Aligned with the voxel boundaries, which lie on multiples of the resolution.
   g.geometry.origin_W = {std::floor(lo.x() / cell + 1e-9) * cell,
                          std::floor(lo.y() / cell + 1e-9) * cell};
-  g.geometry.nx =
-      std::max(1, static_cast<int>(std::ceil((hi.x() - g.geometry.origin_W.x()) / cell - 1e-9)));
-  g.geometry.ny =
-      std::max(1, static_cast<int>(std::ceil((hi.y() - g.geometry.origin_W.y()) / cell - 1e-9)));
+  const double nx = std::max(1.0, std::ceil((hi.x() - g.geometry.origin_W.x()) / cell - 1e-9));
+  const double ny = std::max(1.0, std::ceil((hi.y() - g.geometry.origin_W.y()) / cell - 1e-9));
+  check_sample_size(nx, ny, cell);
+  g.geometry.nx = static_cast<int>(nx);
+  g.geometry.ny = static_cast<int>(ny);
   check_foothold_budget(g.geometry, options.foothold, "terrain sample");
   const GridGeometry& geo = g.geometry;
 
@@ -326,6 +432,12 @@ HeightGrid Terrain::heights(const SampleOptions& options) const {
     j1 = std::min(j1, geo.ny - 1);
     const auto z_lo = static_cast<float>(p.z() - 0.5 * size);
     const auto z_hi = static_cast<float>(p.z() + 0.5 * size);
+    if (spans.size() + static_cast<std::size_t>(std::max(0, i1 - i0 + 1)) *
+                           static_cast<std::size_t>(std::max(0, j1 - j0 + 1)) >
+        kMaxSampleSpans)
+      throw Error("terrain sample: the octree's leaves cover over the limit of " +
+                  std::to_string(kMaxSampleSpans) + " grid columns in all; use a coarser " +
+                  "cell or a smaller window");
     for (int j = j0; j <= j1; ++j)
       for (int i = i0; i <= i1; ++i)
         spans.push_back({static_cast<std::uint32_t>(j * geo.nx + i), z_lo, z_hi});

@@ -224,3 +224,9 @@ def test_readme_python_example_runs_as_written(tmp_path):
     finally:
         os.chdir(cwd)
     assert (tmp_path / "plan.png").exists()
+
+
+def test_a_huge_generated_terrain_is_refused():
+    # 2.5e9 cells at the default 2 cm: refused before allocating (was 24 GB).
+    with pytest.raises(ValueError, match="over the limit of 50000000 cells"):
+        footfall.Terrain.generate("flat", length=1000, width=1000)

@@ -193,6 +193,15 @@ void check_foothold_budget(const GridGeometry& geo, const FootholdOptions& optio
                 std::to_string(geo.ny) + " foothold map needs about " +
                 std::to_string(static_cast<long long>(need)) + " bytes, over the limit of " +
                 std::to_string(options.max_bytes) + " bytes");
+  const double r = std::max(1.0, std::ceil(options.foot_radius_m / geo.cell_m - 1e-9));
+  const double samples =
+      static_cast<double>(geo.nx) * static_cast<double>(geo.ny) * (2.0 * r + 1.0) * (2.0 * r + 1.0);
+  if (samples > kMaxFitSamples)
+    throw Error(std::string(what) + ": a " + std::to_string(geo.nx) + " x " +
+                std::to_string(geo.ny) + " foothold map of " + std::to_string(geo.cell_m) +
+                " m cells needs about " + std::to_string(static_cast<long long>(samples)) +
+                " plane-fit samples, over the limit of " +
+                std::to_string(static_cast<long long>(kMaxFitSamples)) + "; use a coarser cell");
 }
 
 namespace {

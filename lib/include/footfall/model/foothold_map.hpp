@@ -117,8 +117,15 @@ struct FootholdOptions {
   void validate() const;
 };
 
+/// The most plane-fit samples a foothold map's first pass may take: cells ×
+/// (2·⌈foot radius / cell⌉ + 1)². A very fine cell under a wide foot makes
+/// each cell's window huge (a 1 mm cell: about 4000 samples a cell); this
+/// bounds the work to a few seconds.
+inline constexpr double kMaxFitSamples = 1e9;
+
 /// Refuses, before anything is allocated, a map over `geometry` that would
-/// need more than options.max_bytes (cells plus build scratch).
+/// need more than options.max_bytes (cells plus build scratch), or more than
+/// kMaxFitSamples plane-fit samples.
 /// @throws Error naming `what`, the grid size, the need and the limit.
 void check_foothold_budget(const GridGeometry& geometry, const FootholdOptions& options,
                            std::string_view what);

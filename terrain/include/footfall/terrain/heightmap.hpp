@@ -45,9 +45,14 @@ Eigen::Vector2d write_pgm_heightmap(const std::string& path, const HeightGrid& h
 /// Writes a CSV grid in metres (empty fields where there is no support). Atomic.
 void write_csv_heightmap(const std::string& path, const HeightGrid& heights);
 
+/// The most cells an IHMC height map's grid may have (N × N for N cells a
+/// side; ≈ 67 M cells, 256 MiB of heights), checked before allocating.
+inline constexpr std::size_t kMaxIhmcCells = std::size_t{1} << 26;
+
 /// An IHMC height map (see data/README.md): a sparse 3 cm grid whose unlisted
 /// cells read as the estimated ground height.
-/// @throws Error naming the file for bad JSON or fields, or keys off the grid.
+/// @throws Error naming the file for bad JSON or fields, keys off the grid,
+/// or a grid over kMaxIhmcCells.
 HeightGrid read_ihmc_heightmap(const std::string& path);
 
 }  // namespace footfall::terrain

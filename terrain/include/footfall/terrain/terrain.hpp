@@ -15,6 +15,18 @@
 
 namespace footfall::terrain {
 
+/// The octree resolutions footfall reads [m]: a file outside this range is
+/// refused by Terrain::load before OctoMap builds its tree (a 1e-9 m
+/// resolution would make sampling take days, 1e300 m overflows the bounds).
+inline constexpr double kMinResolutionM = 1e-3;
+inline constexpr double kMaxResolutionM = 100.0;
+
+/// The most grid columns Terrain::heights() samples (≈ 16.8 M, a 40 m
+/// square at 1 cm), and the most leaf-to-column spans it collects (4 per
+/// column): both are checked before the work grows past them.
+inline constexpr std::size_t kMaxSampleColumns = std::size_t{1} << 24;
+inline constexpr std::size_t kMaxSampleSpans = 4 * kMaxSampleColumns;
+
 /// How a height grid becomes voxels.
 struct BuildOptions {
   /// Voxels filled below each surface cell, the surface voxel included.
