@@ -88,7 +88,9 @@ int bench_command(std::span<char* const> argv) {
     return 0;
   }
   if (!a.given("out")) throw Error("footfall bench needs --out DIR");
+  bench::check_output_folder(a.str("out"), "option '--out'");  // before any run
   const bench::Suite suite = bench::load_suite(suite_path(a.str("suite")));
+  bench::check_run_count(suite);
   bench::BenchOptions o;
   o.threads = static_cast<int>(a.integer("threads", 1, 256));
   o.shard = bench::parse_shard(a.str("shard"));

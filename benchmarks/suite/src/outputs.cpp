@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -703,6 +704,28 @@ json info_json(const SuiteInfo& s, const Shard& shard, int threads, double secon
           {"pictures", pictures}};
 }
 
+/// The folder itself or, when it does not exist yet, its nearest existing ancestor.
+fs::path existing_ancestor(const fs::path& dir) {
+  fs::path p = fs::absolute(dir);
+  std::error_code ec;
+  while (!fs::exists(p, ec) && p.has_parent_path() && p.parent_path() != p) p = p.parent_path();
+  return p;
+}
+
+/// `/`, a top-level system folder (or its merged-/usr twin) or anything
+/// under /proc or /sys.
+bool is_system_folder(const fs::path& p) {
+  static const std::set<std::string> kSystem = {"/",    "/bin",     "/boot",    "/dev",
+                                                "/etc", "/proc",    "/sbin",    "/sys",
+                                                "/usr", "/usr/bin", "/usr/sbin"};
+  const std::string s = p.lexically_normal().string();
+  const std::string t = s.size() > 1 && s.back() == '/' ? s.substr(0, s.size() - 1) : s;
+  const fs::path q(t);
+  const bool lib = q.filename().string().rfind("lib", 0) == 0 &&
+                   (q.parent_path() == "/" || q.parent_path() == "/usr");
+  return kSystem.contains(t) || lib || t.rfind("/proc/", 0) == 0 || t.rfind("/sys/", 0) == 0;
+}
+
 void make_output_folder(const std::string& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
@@ -731,6 +754,32 @@ void write_all(const std::string& dir, const SuiteInfo& s, const std::vector<Run
 
 }  // namespace
 
+void check_output_folder(const std::string& dir, std::string_view what) {
+  const std::string name = std::string(what) + " " + quote_name(dir);
+  if (dir.empty()) throw Error(std::string(what) + ": the folder name is empty");
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw Error(name + " is a file, not a folder");
+  const fs::path given = fs::absolute(dir);
+  const fs::path canonical = fs::weakly_canonical(given, ec);
+  if (is_system_folder(given) || (!ec && is_system_folder(canonical)))
+    throw Error(name + " is a system folder (" + canonical.string() +
+                "); choose a folder of its own");
+  const fs::path base = existing_ancestor(dir);
+  if (!fs::is_directory(base, ec))
+    throw Error(name + ": " + quote_name(base.string()) + " is not a folder");
+  if (::access(base.c_str(), W_OK | X_OK) != 0)
+    throw Error(name + ": " + quote_name(base.string()) + " is not writable");
+}
+
+bool is_picture_name(std::string_view name) {
+  if (!name.starts_with("plan_") || !name.ends_with(".png") || name.size() > 200) return false;
+  if (name.find("..") != std::string_view::npos) return false;
+  return std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+  });
+}
+
 void write_outputs(const std::string& dir, const SuiteInfo& s, const BenchResult& r,
                    const Shard& shard, int threads) {
   make_output_folder(dir);
@@ -745,11 +794,19 @@ void write_outputs(const std::string& dir, const SuiteInfo& s, const BenchResult
 
 void merge_outputs(const std::vector<std::string>& dirs, const std::string& out_dir) {
   if (dirs.empty()) throw Error("bench merge: no shard folders given");
+  check_output_folder(out_dir, "bench merge: --out");
+  std::error_code ec;
+  const fs::path out_canonical = fs::weakly_canonical(fs::absolute(out_dir), ec);
+  for (const std::string& dir : dirs)
+    if (fs::weakly_canonical(fs::absolute(dir), ec) == out_canonical)
+      throw Error("bench merge: --out " + quote_name(out_dir) + " is the shard folder " +
+                  quote_name(dir) + "; merge into a folder of its own");
   SuiteInfo s;
   std::vector<RunRow> rows;
   std::vector<std::pair<std::string, std::string>> pictures;  // (folder, file)
-  std::set<int> shards;
-  int count = 0, threads = 0;
+  std::set<long long> shards;
+  long long count = 0;
+  int threads = 0;
   double seconds = 0.0;
   std::string first;
   for (const std::string& dir : dirs) {
@@ -766,7 +823,11 @@ void merge_outputs(const std::vector<std::string>& dirs, const std::string& out_
       if (j.at("format") != "footfall.bench" || j.at("version") != 1)
         throw Error("not a footfall.bench v1 file");
       const std::string text = j.at("suite_text").get<std::string>();
-      const int index = j.at("shard")[0].get<int>(), n = j.at("shard")[1].get<int>();
+      const long long index = j.at("shard")[0].get<long long>();
+      const long long n = j.at("shard")[1].get<long long>();
+      if (n < 1 || n > 100000 || index < 1 || index > n)
+        throw Error("declares shard " + std::to_string(index) + "/" + std::to_string(n) +
+                    ", which needs 1 ≤ K ≤ N ≤ 100000");
       if (first.empty()) {
         first = dir;
         s.name = j.at("suite").get<std::string>();
@@ -798,7 +859,13 @@ void merge_outputs(const std::vector<std::string>& dirs, const std::string& out_
         throw Error("shard " + std::to_string(index) + "/" + std::to_string(n) + " is given twice");
       threads = std::max(threads, j.at("threads").get<int>());
       seconds += j.at("seconds").get<double>();
-      for (const auto& p : j.at("pictures")) pictures.emplace_back(dir, p.get<std::string>());
+      for (const auto& p : j.at("pictures")) {
+        const std::string file = p.get<std::string>();
+        if (!is_picture_name(file))
+          throw Error("lists the picture name " + quote_name(file) +
+                      ", which is not a plain plan_*.png file name");
+        pictures.emplace_back(dir, file);
+      }
     } catch (const json::exception& e) {
       throw Error("bench merge: '" + info_path + "': missing or malformed field (" + e.what() +
                   ")");
@@ -811,7 +878,7 @@ void merge_outputs(const std::vector<std::string>& dirs, const std::string& out_
     rows.insert(rows.end(), std::make_move_iterator(part.begin()),
                 std::make_move_iterator(part.end()));
   }
-  if (static_cast<int>(shards.size()) != count)
+  if (static_cast<long long>(shards.size()) != count)
     throw Error("bench merge: " + std::to_string(shards.size()) + " of " + std::to_string(count) +
                 " shards given");
   std::sort(rows.begin(), rows.end(),

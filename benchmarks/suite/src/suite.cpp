@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -268,9 +269,21 @@ terrain::GeneratorOptions generator_options(const Where& w, const json& g, const
 }  // namespace
 
 std::size_t Suite::run_count() const {
+  constexpr std::size_t kMax = std::numeric_limits<std::size_t>::max();
   std::size_t n = 0;
-  for (const TerrainCase& t : terrains) n += t.pairs.size();
-  return n * com_rules.size() * seeds.size() * scorers.size();
+  for (const TerrainCase& t : terrains) n = t.pairs.size() > kMax - n ? kMax : n + t.pairs.size();
+  for (const std::size_t k : {com_rules.size(), seeds.size(), scorers.size()})
+    n = k != 0 && n > kMax / k ? kMax : n * k;
+  return n;
+}
+
+void check_run_count(const Suite& s) {
+  const std::size_t n = s.run_count();
+  if (n > kMaxSuiteRuns)
+    throw Error("suite " + quote_name(s.path.empty() ? s.name : s.path) + ": " +
+                (n == std::numeric_limits<std::size_t>::max() ? std::string("too many")
+                                                              : std::to_string(n)) +
+                " runs, over the limit of " + std::to_string(kMaxSuiteRuns) + " runs");
 }
 
 Shard parse_shard(const std::string& text) {
@@ -292,7 +305,7 @@ Shard parse_shard(const std::string& text) {
 }
 
 Suite load_suite(const std::string& path) {
-  const std::string text = io::read_file(path, "suite");
+  const std::string text = io::read_file(path, "suite", io::kMaxSmallInputBytes);
   Suite s = parse_suite(text, fs::path(path).parent_path().string(), "suite '" + path + "'");
   s.path = path;
   return s;
@@ -550,7 +563,9 @@ struct Run {
 
 /// The full expansion in id order: terrain, pair, COM rule, seed, scorer.
 std::vector<Run> expand(const Suite& s) {
+  check_run_count(s);
   std::vector<Run> runs;
+  runs.reserve(s.run_count());
   std::size_t id = 0;
   for (std::size_t t = 0; t < s.terrains.size(); ++t)
     for (std::size_t p = 0; p < s.terrains[t].pairs.size(); ++p)

@@ -58,14 +58,27 @@ std::string success_plot_png(const SuiteInfo& suite, const std::vector<RunRow>& 
 /// The min margin of every run with at least one step, per kind × scorer (median and IQR).
 std::string margin_plot_png(const SuiteInfo& suite, const std::vector<RunRow>& rows);
 
+/// Checks, before any run, that `dir` can be a bench output folder: not a
+/// file, not `/` or a system folder (/bin, /boot, /dev, /etc, /lib*, /proc,
+/// /sbin, /sys, /usr; anything under /proc or /sys), and writable (or
+/// creatable in a writable folder). @throws Error naming `what` and `dir`.
+void check_output_folder(const std::string& dir, std::string_view what);
+
+/// Whether `name` (read from a shard's bench.json) is a plain file name of a
+/// suite's own picture: `plan_*.png` of letters, digits, '_', '-' and '.',
+/// never a path (no '/', no "..").
+bool is_picture_name(std::string_view name);
+
 /// Writes every output of a (possibly sharded) run into `dir`, creating it.
 /// @throws Error naming the file that could not be written.
 void write_outputs(const std::string& dir, const SuiteInfo& suite, const BenchResult& result,
                    const Shard& shard, int threads);
 
 /// Combines shard folders into `out_dir`: checks they come from one suite,
-/// that the shards are 1 … N once each, and that every run is there once.
-/// @throws Error naming the folder that does not fit.
+/// that the shards are 1 … N once each, and that every run is there once,
+/// that every picture name is a plain picture name (is_picture_name) and
+/// that `out_dir` is not one of the shards. @throws Error naming the folder
+/// that does not fit.
 void merge_outputs(const std::vector<std::string>& dirs, const std::string& out_dir);
 
 }  // namespace footfall::bench

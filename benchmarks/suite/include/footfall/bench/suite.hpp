@@ -71,9 +71,18 @@ struct Suite {
   /// The paired comparison in the summary: labels of two scorers, or empty.
   std::optional<std::pair<std::string, std::string>> compare;
 
-  /// Runs in the full expansion: pairs × COM rules × seeds × scorers, summed over terrains.
+  /// Runs in the full expansion: pairs × COM rules × seeds × scorers, summed
+  /// over terrains (saturating at SIZE_MAX, never wrapping).
   std::size_t run_count() const;
 };
+
+/// The most runs a suite may expand to (1 M: a run takes milliseconds to
+/// seconds, and each lists a few dozen bytes before it runs).
+inline constexpr std::size_t kMaxSuiteRuns = 1'000'000;
+
+/// @throws Error naming the suite when s.run_count() is over kMaxSuiteRuns;
+/// run before anything is expanded or counted run by run.
+void check_run_count(const Suite& s);
 
 /// Reads a suite manifest. Relative paths inside it (terrain files, terrain
 /// manifests, weights) are taken from the manifest's folder.
