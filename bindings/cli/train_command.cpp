@@ -1,11 +1,13 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
 #include "commands.hpp"
 #include "footfall/error.hpp"
+#include "footfall/io/atomic_file.hpp"
 #include "footfall/learning/report_experiment.hpp"
 #include "footfall/learning/weights_io.hpp"
 #include "interrupt.hpp"
@@ -44,7 +46,10 @@ Args train_args() {
       {"gamma", "G", "discount", "0.95"},
       {"epsilon", "E", "exploration probability while training", "0.1"},
       {"out", "FILE", "write the learned weights here (JSON)", ""},
-      {"json", "FILE", "write the results here (JSON)", ""},
+      {"json", "FILE",
+       "write the results here (JSON): the table of an experiment preset, else the training "
+       "summary",
+       ""},
       {"seeds", "N", "seed-report, com-rules, terrain-kinds: seeds per strategy or case", "5"},
       {"threads", "N", "seed-report, com-rules, terrain-kinds: worker threads", "2"},
       {"difficulties", "LIST", "terrain-kinds: difficulties, comma-separated", "0.3,0.6,1"},
@@ -132,6 +137,32 @@ int run_experiment(const Args& a, const std::string& preset) {
 
 }  // namespace
 
+/// Every output location is checked before training starts, so a bad one
+/// fails in a second rather than after the work.
+void check_outputs(const Args& a) {
+  for (const char* o : {"out", "json", "checkpoint"})
+    if (a.given(o)) io::check_output_file(a.str(o), std::string("option '--") + o + "'");
+}
+
+/// The summary `--json` writes for plain training: what the run printed.
+void write_training_json(const std::string& path, const std::string& com, const TrainResult& r,
+                         double seconds, const WalkResult& w) {
+  const nlohmann::json j = {{"format", "footfall.train"},
+                            {"version", 1},
+                            {"com_rule", com},
+                            {"trajectories", r.episode_steps.size()},
+                            {"transitions", r.transitions},
+                            {"diverged", r.diverged},
+                            {"seconds", seconds},
+                            {"greedy_walk",
+                             {{"steps", w.steps},
+                              {"end", std::string(to_string(w.end))},
+                              {"progress_m", w.progress_m},
+                              {"min_margin_m", w.min_margin_m},
+                              {"mean_margin_m", w.mean_margin_m}}}};
+  io::write_file_atomic(path, j.dump(2) + "\n");
+}
+
 int train_command(std::span<char* const> argv) {
   Args a = train_args();
   a.parse(argv);
@@ -139,6 +170,7 @@ int train_command(std::span<char* const> argv) {
     std::cout << a.help();
     return 0;
   }
+  check_outputs(a);
   if (a.str("preset") == "seed-report" || a.str("preset") == "com-rules")
     return run_experiment(a, a.str("preset"));
   if (a.str("preset") != "navigation")
@@ -273,6 +305,10 @@ int train_command(std::span<char* const> argv) {
   if (a.given("out")) {
     save_weights(a.str("out"), file);
     std::printf("weights written to %s\n", a.str("out").c_str());
+  }
+  if (a.given("json")) {
+    write_training_json(a.str("json"), com, r, seconds, w);
+    std::printf("summary written to %s\n", a.str("json").c_str());
   }
   return 0;
 }
