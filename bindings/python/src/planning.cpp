@@ -104,10 +104,9 @@ void define_planning(py::module_& m) {
       .def_readonly("dead_ends_avoided", &PlanResult::dead_ends_avoided)
       .def_readonly("expansions", &PlanResult::expansions)
       .def_readonly("start_replaced", &PlanResult::start_replaced)
-      .def_property_readonly("start",
-                             [](const PlanResult& r) {
-                               return py::make_tuple(r.start.x(), r.start.y(), r.start.z());
-                             })
+      .def_property_readonly(
+          "start",
+          [](const PlanResult& r) { return py::make_tuple(r.start.x(), r.start.y(), r.start.z()); })
       .def_readonly("body_path_fallback", &PlanResult::body_path_fallback)
       .def_readonly("distance_to_goal", &PlanResult::distance_to_goal_m)
       .def_readonly("path_length", &PlanResult::path_length_m)
