@@ -230,3 +230,23 @@ def test_a_huge_generated_terrain_is_refused():
     # 2.5e9 cells at the default 2 cm: refused before allocating (was 24 GB).
     with pytest.raises(ValueError, match="over the limit of 50000000 cells"):
         footfall.Terrain.generate("flat", length=1000, width=1000)
+
+
+def test_robot_thresholds_and_the_search(flat):
+    ihmc = footfall.Terrain.load(os.path.join(DATA, "terrains", "ihmc", "stairs_2.json"))
+    small, medium = ihmc.sample(), ihmc.sample(robot="medium")
+    # The robot's thresholds take effect: the medium robot's 3 cm foot keeps
+    # 3 cm from edges where the small one keeps 2 cm.
+    assert medium.valid_fraction() != pytest.approx(small.valid_fraction(), abs=0.01)
+    with pytest.raises(ValueError, match="robot preset"):
+        ihmc.sample(robot="huge")
+    q = request(flat.sample(), (1.0, 0.0, 0.0), (4.0, 1.0))
+    assert q.search == "lookahead"
+    q.search = "astar"
+    r = footfall.FootstepPlanner().plan(q)
+    assert r.status == footfall.PlanStatus.success, r.message
+    assert r.expansions > 0 and not r.start_replaced
+    assert r.start == pytest.approx((1.0, 0.0, 0.0))
+    q.search = "dijkstra"
+    with pytest.raises(ValueError, match="footstep search"):
+        footfall.FootstepPlanner().plan(q)
