@@ -114,6 +114,9 @@ TEST_F(WeightsIoBadInput, EmptyAndTruncatedFiles) {
 TEST_F(WeightsIoBadInput, NotJson) {
   expect_load_error(write("text.json", "weights: 1, 2, 3\n"), "not valid JSON");
   expect_load_error(write("array.json", "[1, 2, 3]"), "expected a JSON object");
+  // A number no double holds: the JSON parser's out_of_range, not only its
+  // parse_error, is bad input (found by fuzz_weights).
+  expect_load_error(write("huge.json", "{\"dimension\": 3.8e85638555701}"), "not valid JSON");
 }
 
 TEST_F(WeightsIoBadInput, AnotherFeatureSetOrDimension) {

@@ -81,7 +81,9 @@ Eigen::VectorXd JsonFields::vector(const char* key, Eigen::Index size) const {
 nlohmann::json parse_json(const std::string& text, const std::string& source) {
   try {
     return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
+    // parse_error, and out_of_range for a number too large for a double
+    // (found by fuzz_weights: 3.8e85638555701).
     throw Error(source + ": not valid JSON (" + e.what() + ")");
   }
 }
