@@ -38,8 +38,7 @@ StepModel step_model_for(const PlanRequest& q, const std::vector<Eigen::Vector2d
 std::optional<Transition> start_transition(const PlanRequest& q, const StepModel& model,
                                            Eigen::Vector3d start, PlanResult& r) {
   std::string first_error;
-  const double radius =
-      q.start_replace_radius_m < 0.0 ? 0.25 * q.robot.body_length_m : q.start_replace_radius_m;
+  const double radius = start_replace_radius(q);
   for (const Eigen::Vector2d& d : offsets_by_distance(q.map->geometry().cell_m, radius)) {
     try {
       Transition t = model.start(start.head<2>() + d, start.z());

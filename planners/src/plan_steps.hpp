@@ -25,6 +25,10 @@ BodyFeasibilityMap feasibility_for(const PlanRequest& q, bool whole_map);
 /// True when the start–goal region of feasibility_for covers the whole map.
 bool region_is_whole_map(const PlanRequest& q);
 
+/// How far a start whose feet cannot stand may be moved (the request's
+/// start_replace_radius_m; < 0: a quarter of the body length) [m].
+double start_replace_radius(const PlanRequest& q);
+
 /// Refuses a request the body cannot do: start_blocked, goal_blocked or
 /// goal_unreachable with the connectivity check's message. Returns the start
 /// pose to search from (moved when the check re-placed it), or nothing when refused.
