@@ -9,7 +9,7 @@ namespace footfall::planners {
 namespace {
 
 /// The search's outcome as the planner's status and cause.
-void record_outcome(const SearchResult& found, const PlanRequest& q, PlanResult& r) {
+void record_outcome(const SearchResult& found, PlanResult& r) {
   switch (found.status) {
     case SearchStatus::kSuccess:
       fail(r, PlanStatus::kSuccess, FailureCause::kNone, "reached the goal");
@@ -26,7 +26,6 @@ void record_outcome(const SearchResult& found, const PlanRequest& q, PlanResult&
            found.message);
       return;
   }
-  (void)q;
 }
 
 }  // namespace
@@ -43,7 +42,7 @@ void walk_astar(const PlanRequest& q, const StepModel& model, const Scorer& scor
     found.budget = SearchBudget::kMaxTime;
     found.message = "the time budget ran out";
   }
-  record_outcome(found, q, r);
+  record_outcome(found, r);
   const std::size_t kept =
       std::min(found.transitions.size(), static_cast<std::size_t>(q.max_steps));
   const State* prev = &s;

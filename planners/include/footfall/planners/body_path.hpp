@@ -24,9 +24,9 @@ std::string_view to_string(BodyPathPlanner planner);
 /// @throws Error for an unknown name.
 BodyPathPlanner body_path_planner_from_string(std::string_view name);
 
-/// How the body path is found.
+/// How the body path is found. (FootstepPlanner plans it over the grid it
+/// derives from the body feasibility map, TraversabilityGrid::from_feasibility.)
 struct BodyPathOptions {
-  TraversabilityOptions traversability{};
   BodyPathPlanner planner{BodyPathPlanner::kRrtConnect};
   /// Termination-condition checks (about one per planner iteration): the
   /// deterministic budget.
