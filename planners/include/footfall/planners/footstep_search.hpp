@@ -147,13 +147,17 @@ struct RecedingOptions {
   double commit_m{2.5};   ///< steps are kept until the COM has advanced this far, ≤ horizon_m
   double subgoal_tolerance_m{0.1};  ///< tolerance at a sub-goal (the last window uses the goal's)
   int max_windows{10'000};
-  double max_time_s{10.0};  ///< over all windows
+  /// Over all windows: a safety net, like every time budget here (a search
+  /// it cuts is not reproducible); the plan's own max_time_s also caps it.
+  double max_time_s{60.0};
   /// Each window's search: one pass at weight 5 (only its first part is
-  /// kept, so refining it would buy little).
+  /// kept, so refining it would buy little). Its expansion budget is the one
+  /// that binds, so the same seed gives the same plan on a loaded machine; its
+  /// 10 s of wall time only stop a runaway.
   SearchOptions window{.initial_weight = 5.0,
                        .final_weight = 5.0,
                        .max_expansions = 4'000,
-                       .max_time_s = 1.0,
+                       .max_time_s = 10.0,
                        .max_open = 100'000};
 
   /// @throws Error naming the field that is out of range.
