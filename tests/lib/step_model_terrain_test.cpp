@@ -155,6 +155,84 @@ TEST(StepModelTerrain, AStepOfExactlyTheMaxStepHeightIsAllowedAndOneMillimetreMo
   EXPECT_GT(above[1], 0);
 }
 
+/// The medium robot on a 3 m × 1 m map at `top` up to x = 0.9, at 0 beyond:
+/// a step down just ahead of its front feet.
+StepModel medium_above_a_step_down(float top) {
+  HeightGrid g;
+  g.geometry.origin_W = {0.0, -0.5};
+  g.geometry.cell_m = 0.02;
+  g.geometry.nx = 150;
+  g.geometry.ny = 50;
+  g.height_m.assign(g.geometry.cell_count(), 0.0F);
+  for (int j = 0; j < g.geometry.ny; ++j)
+    for (int i = 0; i < g.geometry.nx; ++i)
+      if (g.geometry.centre_W(i, j).x() < 0.9) g.at(i, j) = top;
+  StepModelConfig c;
+  c.robot = robot_preset("medium");
+  c.grid = action_grid_preset("nav144", c.robot.grid_cell_m);
+  c.terrain = std::make_shared<FootholdMap>(FootholdMap::from_heights(g));
+  return StepModel(c, ReferencePath({{0.5, 0.0}, {2.6, 0.0}}));
+}
+
+TEST(StepModelTerrain, AStepDownOfTheMaxStepHeightIsReachedByCrouching) {
+  // From level feet 0.20 m up, a foot 0.20 m lower is 0.65 m below its hip at
+  // the nominal 0.45 m height: beyond the 0.6 m leg unless the body crouches.
+  const RobotModel robot = robot_preset("medium");
+  const StepModel model = medium_above_a_step_down(static_cast<float>(robot.max_step_height_m));
+  Transition t;
+  // A hind leg lifts first, as far forward as it can (it stays on top); then
+  // a front leg's targets below.
+  const State start = model.start().next;
+  int forward = -1;
+  double farthest_m = -std::numeric_limits<double>::infinity();
+  for (int a = 0; a < model.action_count(); ++a)
+    if (model.step(start, a, t) == StepOutcome::kStable &&
+        t.next.stance.body.p_WB.x() > farthest_m) {
+      farthest_m = t.next.stance.body.p_WB.x();
+      forward = a;
+    }
+  ASSERT_GE(forward, 0);
+  model.step(start, forward, t);
+  const State s = t.next;
+  ASSERT_TRUE(s.stance.next_leg == Leg::kLF || s.stance.next_leg == Leg::kRF);
+  int down = 0;
+  double lowest_m = std::numeric_limits<double>::infinity();  // body over the feet's mean
+  for (int b = 0; b < model.action_count(); ++b) {
+    if (model.step(s, b, t) == StepOutcome::kInfeasible) continue;
+    if (t.next.stance.foot(s.stance.next_leg).z() > 0.01) continue;
+    ++down;
+    double mean_z = 0.0;
+    for (Leg leg : kLegs) mean_z += 0.25 * t.next.stance.foot(leg).z();
+    lowest_m = std::min(lowest_m, t.next.stance.body.p_WB.z() - mean_z);
+  }
+  EXPECT_GT(down, 0) << "no foot steps down a riser of the robot's step height";
+  EXPECT_LT(lowest_m, robot.nominal_height_m - 1e-6) << "the body never crouched";
+  EXPECT_GE(lowest_m, robot.nominal_height_m - robot.max_step_height_m - 1e-9);
+}
+
+TEST(StepModelTerrain, OnLevelGroundTheBodyNeverCrouches) {
+  // Crouching buys reach only where the feet's heights differ: on a level
+  // floor every stable step keeps the nominal height over the feet.
+  const StepModel model = medium_above_a_step_down(0.0F);
+  const double nominal = robot_preset("medium").nominal_height_m;
+  State s = model.start().next;
+  Transition t;
+  int stable = 0;
+  for (int k = 0; k < 6; ++k) {
+    int last = -1;
+    for (int a = 0; a < model.action_count(); ++a) {
+      if (model.step(s, a, t) != StepOutcome::kStable) continue;
+      ++stable;
+      last = a;
+      EXPECT_NEAR(t.next.stance.body.p_WB.z(), nominal, 1e-9);
+    }
+    ASSERT_GE(last, 0);
+    model.step(s, last, t);
+    s = t.next;
+  }
+  EXPECT_GT(stable, 100);
+}
+
 TEST(StepModelTerrain, AStartOnInvalidGroundIsAnError) {
   const StepModel model = terrain_model(step_map(0.3, 0.04F, 0.2));  // a gap under the hind feet
   expect_error([&] { (void)model.start(); }, {"start pose", "no valid foothold", "no_support"});

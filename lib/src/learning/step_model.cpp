@@ -1,5 +1,7 @@
 #include "footfall/learning/step_model.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -11,6 +13,22 @@ namespace footfall {
 namespace {
 
 constexpr int kFallbackIterations = 12;  // bisection along the shift: 2^-12 of it
+
+/// Crouch depths tried when the legs do not reach at the nominal height:
+/// quarters of the feet's height spread (at most the robot's step height),
+/// so a foot placed a step lower can be reached with the body lowered by as
+/// much, and on level feet the body never crouches (it must not buy reach).
+constexpr int kCrouchLevels = 4;
+
+template <typename Feet>
+double height_spread(const Feet& feet, double limit_m) {
+  double lo = feet[0].z(), hi = feet[0].z();
+  for (const auto& f : feet) {
+    lo = std::min(lo, f.z());
+    hi = std::max(hi, f.z());
+  }
+  return std::min(hi - lo, limit_m);
+}
 
 /// (cos yaw, sin yaw) of a body. With zero pitch it is R's first column
 /// exactly (roll does not enter it), which saves the trigonometry.
@@ -57,6 +75,31 @@ bool StepModel::legs_reach(const Stance& stance, const Eigen::Matrix3d& R_WB) co
   return true;
 }
 
+bool StepModel::swing_reaches_crouched(const State& s, Leg leg,
+                                       const Eigen::Vector3d& target) const {
+  // The body lowered over the three stance feet until the swing foot reaches
+  // its target; the stance legs must reach theirs from there too.
+  std::array<Eigen::Vector3d, 4> feet = s.stance.p_WF;
+  feet[index(leg)] = target;
+  const double spread = height_spread(feet, config_.robot.max_step_height_m);
+  if (!(spread > 0.0)) return false;
+  BodyPose lowered = s.stance.body;
+  for (int k = 1; k <= kCrouchLevels; ++k) {
+    lowered.p_WB.z() = s.stance.body.p_WB.z() - spread * k / kCrouchLevels;
+    const auto reaches = [&](Leg l, const Eigen::Vector3d& foot) {
+      const Eigen::Vector2d h = config_.robot.hip_B(l);
+      const Eigen::Vector3d p_WH = lowered.p_WB + s.R_WB * Eigen::Vector3d(h.x(), h.y(), 0.0);
+      return reach_.reachable(s.R_WB.transpose() * (foot - p_WH));
+    };
+    if (!reaches(leg, target)) continue;
+    bool stance_reaches = true;
+    for (Leg l : kLegs)
+      if (l != leg && !reaches(l, s.stance.foot(l))) stance_reaches = false;
+    if (stance_reaches) return true;
+  }
+  return false;
+}
+
 bool StepModel::shift_com(const std::array<Eigen::Vector3d, 4>& feet, Leg next_leg,
                           const Eigen::Vector2d& from_xy, Transition& out, StepPass pass) const {
   // The body's orientation and height follow the feet alone, so they are the
@@ -79,6 +122,19 @@ bool StepModel::shift_com(const std::array<Eigen::Vector3d, 4>& feet, Leg next_l
     next.stance.body.p_WB.head<2>() = xy;
     return solve_legs(config_.robot, next.stance, next.R_WB, next.q, longest2);
   };
+  // Where the legs do not reach at the nominal height (a foot placed a step
+  // lower), the body crouches: the shallowest of the crouch levels that lets
+  // every leg reach at `xy` is taken.
+  const double nominal_z = next.stance.body.p_WB.z();
+  const double spread = height_spread(feet, config_.robot.max_step_height_m);
+  const auto crouch_at = [&](const Eigen::Vector2d& xy) {
+    for (int k = 1; spread > 0.0 && k <= kCrouchLevels; ++k) {
+      next.stance.body.p_WB.z() = nominal_z - spread * k / kCrouchLevels;
+      if (reachable_at(xy) && solve_at(xy)) return true;
+    }
+    next.stance.body.p_WB.z() = nominal_z;
+    return false;
+  };
   Eigen::Vector2d target;
   out.refine_fell_back = false;
   if (config_.com_rule == ComRule::kRefine && pass == StepPass::kFull) {
@@ -95,8 +151,9 @@ bool StepModel::shift_com(const std::array<Eigen::Vector3d, 4>& feet, Leg next_l
     target = com_target(config_.com_rule, feet, next_leg, from_xy, heading, config_.com);
   }
   out.com_fell_back = false;
-  if (!solve_at(target)) {
+  if (!solve_at(target) && !crouch_at(target)) {
     // Fallback: the reachable point nearest the target along the shift.
+    next.stance.body.p_WB.z() = nominal_z;
     if (!reachable_at(from_xy)) {
       out.masked_by = MaskReason::kStanceOutOfReach;
       return false;
@@ -192,7 +249,8 @@ StepOutcome StepModel::step(const State& s, int a, Transition& out, StepPass pas
   // The swing leg must reach its target from the body pose before the shift.
   const Eigen::Vector2d h = config_.robot.hip_B(leg);
   const Eigen::Vector3d p_WH = s.stance.body.p_WB + s.R_WB * Eigen::Vector3d(h.x(), h.y(), 0.0);
-  if (!reach_.reachable(s.R_WB.transpose() * (target - p_WH))) {
+  if (!reach_.reachable(s.R_WB.transpose() * (target - p_WH)) &&
+      !swing_reaches_crouched(s, leg, target)) {
     out.masked_by = MaskReason::kSwingOutOfReach;
     return out.outcome;
   }

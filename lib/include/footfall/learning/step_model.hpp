@@ -125,6 +125,11 @@ class StepModel {
   /// True when every leg of `stance` reaches its foot (no trig; no angles).
   bool legs_reach(const Stance& stance, const Eigen::Matrix3d& R_WB) const;
 
+  /// True when the swing leg reaches `target` once the body has crouched over
+  /// the stance feet of `s` (by up to the feet's height spread, at most
+  /// max_step_height_m), the stance legs still reaching their feet.
+  bool swing_reaches_crouched(const State& s, Leg leg, const Eigen::Vector3d& target) const;
+
   StepModelConfig config_;
   ReferencePath path_;
   LegReach reach_;
