@@ -116,7 +116,6 @@ void SearchEngine::expand(std::int32_t n) {
   const State& s = state_of(n);  // states_ never reallocates: reserved
   Node& node = nodes_[static_cast<std::size_t>(n)];
   node.closed_pass = pass_;
-  if (better_partial(node, nodes_[static_cast<std::size_t>(best_partial_)])) best_partial_ = n;
   std::size_t count = 0;
   for (int k = 0; k < model_->action_count(); ++k) {
     const int a = action_order_[static_cast<std::size_t>(k)];
@@ -130,6 +129,10 @@ void SearchEngine::expand(std::int32_t n) {
     scores_[count++] = scorer_->score(s, scratch_);
   }
   generated_ += static_cast<int>(count);
+  // A partial plan may only end where the search found a way on: a stance
+  // without a stable successor is a dead end, however near the goal.
+  if (count > 0 && better_partial(node, nodes_[static_cast<std::size_t>(best_partial_)]))
+    best_partial_ = n;
   sibling_costs(std::span(scores_).first(count), options_.step_cost, options_.rank_penalty,
                 std::span(order_).first(count), std::span(costs_).first(count));
   for (std::size_t k = 0; k < count && stop_ == SearchBudget::kNone; ++k)

@@ -205,6 +205,13 @@ TEST(FootstepSearch, BadOptionsAndUnknownNamesThrowNamingTheField) {
                         {.horizon_m = 1.0, .commit_m = 2.0});
       },
       "commit_m");
+  expect_error_naming(
+      [&] {
+        RecedingOptions o;
+        o.max_retries = -1;
+        search_receding(w.model, w.start, {1.0, 0.0}, 0.1, hand(), 1, o);
+      },
+      "max_retries");
   expect_error_naming([] { search_status_from_string("done"); }, "unknown search status 'done'");
   expect_error_naming([] { search_budget_from_string("steps"); }, "unknown search budget");
   EXPECT_EQ(search_status_from_string("open_list_full"), SearchStatus::kOpenListFull);
@@ -280,8 +287,11 @@ TEST(FootstepSearch, LowerWeightsNeverMakeTheSolutionCostlier) {
 
 TEST(FootstepSearch, OnAShortWalkTheScheduleImprovesDownToPlainAStar) {
   // 30 cm ahead (0.4 m goal, 0.1 m tolerance): small enough for weight 1.
+  // ARA* at weight 1 matches plain A* where the heuristic is consistent: at
+  // scale 1.3 its COM part stays below every measured COM advance.
   const World w = flat(1.0);
   SearchOptions o;
+  o.body_advance_scale = 1.3;
   o.max_expansions = 20'000;
   o.max_time_s = 60.0;
   const SearchResult ara = search_footsteps(w.model, w.start, {0.4, 0.0}, 0.1, hand(), 1, o);
@@ -349,6 +359,25 @@ TEST(FootstepSearch, RecedingCrossesTheSteppingStones) {
   const SearchResult r = search_receding(w.model, w.start, {2.5, 0.0}, 0.1, hand(), 1);
   ASSERT_EQ(r.status, SearchStatus::kSuccess) << r.message;
   expect_stable_chain(r);
+}
+
+TEST(FootstepSearch, AWindowWithoutProgressIsSearchedAgainWithALargerBudget) {
+  // One expansion per window finds no step (only the start is expanded); the
+  // retry at twice the budget does, so the walk goes on window by window.
+  const World w = flat(1.5);
+  RecedingOptions o;
+  o.window.max_expansions = 1;
+  const SearchResult r = search_receding(w.model, w.start, {1.0, 0.0}, 0.1, hand(), 1, o);
+  ASSERT_EQ(r.status, SearchStatus::kSuccess) << r.message;
+  expect_stable_chain(r);
+  EXPECT_GT(r.retries, 0);
+  EXPECT_GE(r.windows, r.retries + 1);
+  // Without retries the first window ends the walk, saying why.
+  o.max_retries = 0;
+  const SearchResult none = search_receding(w.model, w.start, {1.0, 0.0}, 0.1, hand(), 1, o);
+  EXPECT_EQ(none.status, SearchStatus::kBudgetExhausted);
+  EXPECT_TRUE(none.transitions.empty());
+  EXPECT_NE(none.message.find("window 1 made no progress"), std::string::npos) << none.message;
 }
 
 TEST(FootstepSearch, AStartAtTheGoalNeedsNoStep) {

@@ -24,17 +24,22 @@
 ///   the action grid's longest offset. So at least
 ///   Σ_feet max(0, |foot − goal| − R) / r steps remain: a proven lower bound.
 /// - COM: max(0, |COM − goal| − t) / (body_advance_scale · r): the COM's
-///   own distance at an assumed longest COM advance per step. This part is an
-///   estimate, not a proof: a step moves the COM across the support diagonal
-///   (from one triangle's incentre to the next), up to 1.3 r in the tests'
-///   walks over gaps and stones (one test keeps that figure true). Near the
-///   goal, where every foot is within R, it is what guides the search; with
-///   a scale of 1.3 it would stay below every measured step but guide too
-///   weakly for weight 5 to reach a goal 2 m away within 20 000 expansions.
-/// Both parts drop by at most one step's cost per step (for the COM part
-/// under its premise). With the default scale 1 the heuristic may
-/// overestimate by up to ≈ 1.3 near the goal, so a pass at weight w costs at
-/// most about 1.3·w times the lattice optimum (w with the feet part alone).
+///   own distance at an assumed COM advance per step. This part is an
+///   estimate, not a proof: a single step can move the COM across the support
+///   diagonal (from one triangle's incentre to the next), up to 1.3 r in the
+///   tests' walks over gaps and stones (one test keeps that figure true), but
+///   over a gait cycle it advances far less: in A* plans of 40 m on flat
+///   ground and of 0.18 m risers, 0.24–0.25 r per step on average, 0.51–0.59 r
+///   at the 95th percentile (medium and large robots). Near the goal, where
+///   every foot is within R, this part is what guides the search. The default
+///   scale 0.5 assumes about twice the mean advance, so it rarely overestimates
+///   the steps left; at scale 1 the large robot's windows spent their whole
+///   budget on flat ground (5.3 s for 40 m, against 0.27 s at 0.5).
+/// The feet part drops by at most one step's cost per step; the COM part can
+/// drop by up to 1.3 / 0.5 = 2.6 on a single step at the default scale, so a
+/// pass at weight w is not bounded by w times the lattice optimum near the
+/// goal (it is with the feet part alone); the schedule's weight is a knob,
+/// not a guarantee.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -64,9 +69,9 @@ struct SearchOptions {
   double yaw_bin_rad{0.0872664626};  ///< body yaw bin of the lattice key (5°)
   double step_cost{1.0};             ///< constant cost of every step, > 0
   double rank_penalty{2.0};          ///< cost of the scorer's worst-ranked sibling, ≥ 0
-  /// The COM's longest advance per step that the heuristic assumes, as a
-  /// multiple of the longest foot move, in (0, 4] (see the file comment).
-  double body_advance_scale{1.0};
+  /// The COM's advance per step that the heuristic assumes, as a multiple
+  /// of the longest foot move, in (0, 4] (see the file comment).
+  double body_advance_scale{0.5};
   StepPass step_pass{StepPass::kScreen};  ///< how candidates are stepped (and the plan reported)
 
   /// @throws Error naming the field that is out of range.
@@ -113,6 +118,7 @@ struct SearchResult {
   int expansions{0};
   int generated{0};  ///< stable successors evaluated
   int windows{1};    ///< searches run (the receding driver runs several)
+  int retries{0};    ///< windows searched again after one made no progress (receding driver)
   double seconds{0.0};
 
   double expansions_per_second() const { return seconds > 0.0 ? expansions / seconds : 0.0; }
@@ -141,12 +147,20 @@ SearchResult search_footsteps(const StepModel& model, const State& start,
                               const Scorer& scorer, std::uint64_t seed,
                               const SearchOptions& options = {});
 
+/// Budget scales of a receding window: 1×, 2× and 4× its expansions and open list.
+inline constexpr int kRecedingBudgetScales = 3;
+
 /// Settings of the receding-horizon driver.
 struct RecedingOptions {
   double horizon_m{3.0};  ///< each window's sub-goal lies this far ahead along the path
   double commit_m{2.5};   ///< steps are kept until the COM has advanced this far, ≤ horizon_m
   double subgoal_tolerance_m{0.1};  ///< tolerance at a sub-goal (the last window uses the goal's)
   int max_windows{10'000};
+  /// Windows searched again after a window made no progress, until the plan
+  /// gets farther along the path than before: first from the same stance
+  /// with 2× and 4× the window's budgets, then from the start of the window
+  /// before (backtracking), ≥ 0.
+  int max_retries{8};
   /// Over all windows: a safety net, like every time budget here (a search
   /// it cuts is not reproducible); the plan's own max_time_s also caps it.
   double max_time_s{60.0};
@@ -169,12 +183,17 @@ struct RecedingOptions {
 /// the horizon), the window's plan is kept up to the first step whose COM has
 /// advanced commit_m along the path (all of it in the last window), and the
 /// search starts again from there. A window that fails keeps the same first
-/// part of its best partial plan. Work grows linearly with the path length.
-/// The result concatenates the kept steps; expansions, generated nodes and
-/// windows add up. It ends with the window's status when a window advances
-/// less than 1 cm along the path (kNoPath if that window succeeded), or with
-/// kBudgetExhausted when max_time_s (budget kMaxTime) or max_windows (budget
-/// kNone) runs out.
+/// part of its best partial plan, less its last gait cycle (four steps); the
+/// partial plan ends at the expanded stance nearest the sub-goal that has a
+/// stable successor. Work grows linearly with the path length.
+/// A window that advances less than 1 cm along the path is searched again
+/// (up to max_retries times until the plan gets farther than before): from the same stance with 2×
+/// then 4× the window's expansion and open-list budgets, then from the start of the window before
+/// it with 2× (its kept steps dropped). The result concatenates the kept
+/// steps; expansions, generated nodes and windows (failed ones included) add
+/// up. It ends with the last window's status when no retry is left (kNoPath
+/// if that window succeeded), or with kBudgetExhausted when max_time_s
+/// (budget kMaxTime) or max_windows (budget kNone) runs out.
 /// @throws Error when the options, goal or tolerance are invalid.
 SearchResult search_receding(const StepModel& model, const State& start,
                              const Eigen::Vector2d& goal, double goal_tolerance_m,
