@@ -15,6 +15,9 @@ set_target_properties(footfall_bench PROPERTIES OUTPUT_NAME footfall_bench
 target_include_directories(footfall_bench PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/suite/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# footfall::core's private JSON helpers (io/json_fields.hpp: typed fields and
+# the unknown-key check every JSON reader shares); not installed.
+target_include_directories(footfall_bench PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
 target_link_libraries(footfall_bench
   PUBLIC footfall::core footfall::terrain footfall::planners
   PRIVATE nlohmann_json::nlohmann_json footfall_warnings)

@@ -28,11 +28,14 @@ add_executable(footfall_core_tests
   lib/trainer_test.cpp
   lib/weights_io_test.cpp
   lib/io_limits_test.cpp
+  lib/json_keys_test.cpp
   lib/report_experiment_test.cpp
 )
 target_link_libraries(footfall_core_tests PRIVATE footfall::core footfall_test_support
                       nlohmann_json::nlohmann_json
                       GTest::gtest_main footfall_warnings)
+# json_keys_test reads footfall::core's private JSON helpers.
+target_include_directories(footfall_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
 gtest_discover_tests(footfall_core_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(footfall_terrain_tests
@@ -55,9 +58,9 @@ target_link_libraries(footfall_planners_tests PRIVATE footfall::planners footfal
                       footfall_warnings)
 gtest_discover_tests(footfall_planners_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(footfall_bench_tests bench/suite_test.cpp)
+add_executable(footfall_bench_tests bench/suite_test.cpp bench/suite_keys_test.cpp)
 target_link_libraries(footfall_bench_tests PRIVATE footfall::bench footfall_test_support
-                      GTest::gtest_main footfall_warnings)
+                      nlohmann_json::nlohmann_json GTest::gtest_main footfall_warnings)
 gtest_discover_tests(footfall_bench_tests DISCOVERY_TIMEOUT 60)
 
 # The CLI end to end: exit codes, messages and outputs. Debian's python3 (with

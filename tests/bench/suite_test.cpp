@@ -257,7 +257,7 @@ TEST(Suite, BadGeneratorSizesAndFeasibilityNameTheField) {
       [] {
         parse_suite(one_generated(R"("kind": "flat", "difficulty": 1, "lenght": 40)"), "", "s");
       },
-      {"terrains[0].generate.lenght", "unknown generator option"});
+      {"s: unknown key \"lenght\" in terrains[0].generate", "did you mean \"length\""});
   expect_error(
       [] { parse_suite(one_generated(R"("kind": "flat", "difficulty": 1, "scale": 0)"), "", "s"); },
       {"terrains[0].generate.scale"});

@@ -150,7 +150,8 @@ TEST_F(WeightsIoBadInput, WrongFormatVersionOrMissingKeys) {
                     "format is 'footfall.plan'");
   expect_load_error(write("ver.json", replace(good_, "\"version\": 1", "\"version\": 7")),
                     "version 7 is not supported");
-  expect_load_error(write("key.json", replace(good_, "\"com_rule\"", "\"com_rul\"")),
+  // (A misspelt key is an unknown key: tests/lib/json_keys_test.cpp.)
+  expect_load_error(write("key.json", replace(good_, "\"com_rule\": \"fixed\",", "")),
                     "key 'com_rule' is missing");
   expect_load_error(
       write("rule.json", replace(good_, "\"com_rule\": \"fixed\"", "\"com_rule\": \"hover\"")),

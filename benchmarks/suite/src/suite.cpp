@@ -4,6 +4,7 @@
 #include "footfall/model/foothold_presets.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -20,13 +21,58 @@
 #include "footfall/model/rng.hpp"
 #include "footfall/model/robot_model.hpp"
 #include "footfall/parallel.hpp"
+#include "io/json_fields.hpp"
 
 namespace footfall::bench {
 
 namespace {
 
 using nlohmann::json;
+using std::string_view_literals::operator""sv;
 namespace fs = std::filesystem;
+
+// The keys each object of a suite, and of a terrain manifest, may hold: what
+// the parser below reads. Any other key is refused, naming the nearest of these.
+constexpr std::array kSuiteKeys{"format"sv,         "version"sv,
+                                "name"sv,           "description"sv,
+                                "robot"sv,          "grid"sv,
+                                "goal_tolerance"sv, "lookahead_steps"sv,
+                                "search"sv,         "body_path_planner"sv,
+                                "budget"sv,         "com_rules"sv,
+                                "seeds"sv,          "scorers"sv,
+                                "compare"sv,        "terrains"sv};
+constexpr std::array kBudgetKeys{"max_steps"sv, "max_time_s"sv, "max_steps_without_progress"sv};
+constexpr std::array kScorerKeys{"name"sv, "type"sv, "weights"sv, "search"sv};
+constexpr std::array kGenerateEntryKeys{"generate"sv, "prefix"sv,   "pairs"sv,
+                                        "robot"sv,    "feasible"sv, "sample"sv};
+constexpr std::array kManifestEntryKeys{"manifest"sv, "names"sv,    "kinds"sv, "pairs"sv,
+                                        "robot"sv,    "feasible"sv, "sample"sv};
+constexpr std::array kFileEntryKeys{"file"sv,  "name"sv,  "kind"sv,     "difficulty"sv,
+                                    "pairs"sv, "robot"sv, "feasible"sv, "sample"sv};
+constexpr std::array kGeneratorKeys{"kind"sv,
+                                    "kinds"sv,
+                                    "difficulty"sv,
+                                    "difficulties"sv,
+                                    "seed"sv,
+                                    "length"sv,
+                                    "width"sv,
+                                    "cell"sv,
+                                    "scale"sv,
+                                    "start_pad"sv,
+                                    "end_pad"sv,
+                                    "step_height"sv,
+                                    "step_height_x_max_step"sv,
+                                    "gap"sv,
+                                    "gap_x_step_reach"sv,
+                                    "corridor_width"sv,
+                                    "corridor_width_x_body_width"sv};
+constexpr std::array kSampleKeys{"cell"sv, "clearance"sv, "max_surface_z"sv};
+constexpr std::array kRandomPairsKeys{"random"sv, "seed"sv, "start_box"sv, "goal_box"sv, "yaw"sv};
+constexpr std::array kPairKeys{"start"sv, "goal"sv};
+constexpr std::array kManifestKeys{"format"sv, "version"sv, "note"sv, "terrains"sv};
+constexpr std::array kManifestTerrainKeys{"name"sv,   "file"sv,    "kind"sv,  "difficulty"sv,
+                                          "source"sv, "licence"sv, "robot"sv, "start"sv,
+                                          "goal"sv,   "sample"sv};
 
 /// Errors say which file and which field.
 struct Where {
@@ -35,6 +81,12 @@ struct Where {
     throw Error(what + ": " + field + ": " + message);
   }
 };
+
+/// Refuses a key of the object `j` at `field` ("" for the top level) that
+/// `keys` does not hold.
+void known_keys(const Where& w, const json& j, io::KeyTable keys, const std::string& field) {
+  io::check_keys(j, keys, w.what, field);
+}
 
 /// Names become CSV fields and OMPL log values: keep them plain.
 void check_name(const Where& w, const std::string& field, const std::string& name) {
@@ -107,6 +159,7 @@ StartGoal start_goal(const Where& w, const json& j, const std::string& field) {
 /// A seeded rule: start uniform in a box with a yaw range, goal uniform in a box.
 std::vector<StartGoal> random_pairs(const Where& w, const json& j, const std::string& field,
                                     std::size_t terrain_index) {
+  known_keys(w, j, kRandomPairsKeys, field);
   const int n = static_cast<int>(integer(w, j.at("random"), field + ".random", 1, 100000));
   const std::uint64_t seed =
       j.contains("seed")
@@ -140,6 +193,7 @@ terrain::SampleOptions sample_options(const Where& w, const json& j, const std::
   terrain::SampleOptions o;
   if (j.is_null()) return o;
   if (!j.is_object()) w.fail(field, "must be an object");
+  known_keys(w, j, kSampleKeys, field);
   for (const auto& [key, value] : j.items()) {
     if (key == "cell")
       o.cell_m = number(w, value, field + ".cell", 1e-4, 10.0);
@@ -147,8 +201,6 @@ terrain::SampleOptions sample_options(const Where& w, const json& j, const std::
       o.ceiling_clearance_m = number(w, value, field + ".clearance", 1e-3, 100.0);
     else if (key == "max_surface_z")
       o.max_surface_z_m = number(w, value, field + ".max_surface_z", -1e4, 1e4);
-    else
-      w.fail(field + "." + key, "unknown sample option (expected cell, clearance, max_surface_z)");
   }
   return o;
 }
@@ -164,8 +216,11 @@ std::vector<StartGoal> pairs_of(const Where& w, const json& j, const std::string
   }
   if (j.is_array()) {
     std::vector<StartGoal> v;
-    for (std::size_t i = 0; i < j.size(); ++i)
-      v.push_back(start_goal(w, j[i], field + "[" + std::to_string(i) + "]"));
+    for (std::size_t i = 0; i < j.size(); ++i) {
+      const std::string at = field + "[" + std::to_string(i) + "]";
+      known_keys(w, j[i], kPairKeys, at);
+      v.push_back(start_goal(w, j[i], at));
+    }
     if (v.empty()) w.fail(field, "must list at least one pair");
     return v;
   }
@@ -187,6 +242,7 @@ ScorerSpec scorer_spec(const Where& w, const json& j, const std::string& field,
   if (j.is_string()) {
     s.label = s.type = j.get<std::string>();
   } else {
+    known_keys(w, j, kScorerKeys, field);
     s.label = string(w, member(w, j, field, "name"), field + ".name");
     s.type = j.contains("type") ? string(w, j.at("type"), field + ".type") : s.label;
     if (j.contains("weights"))
@@ -228,25 +284,6 @@ double size_m(const Where& w, const json& g, const std::string& field, const std
 terrain::GeneratorOptions generator_options(const Where& w, const json& g, const std::string& field,
                                             const std::string& kind, const RobotModel& robot,
                                             const std::string& grid) {
-  static const std::set<std::string> kKeys{"kind",
-                                           "kinds",
-                                           "difficulty",
-                                           "difficulties",
-                                           "seed",
-                                           "length",
-                                           "width",
-                                           "cell",
-                                           "scale",
-                                           "start_pad",
-                                           "end_pad",
-                                           "step_height",
-                                           "step_height_x_max_step",
-                                           "gap",
-                                           "gap_x_step_reach",
-                                           "corridor_width",
-                                           "corridor_width_x_body_width"};
-  for (const auto& [key, value] : g.items())
-    if (!kKeys.count(key)) w.fail(field + "." + key, "unknown generator option");
   terrain::GeneratorOptions o;
   try {
     o.kind = terrain::terrain_kind_from_string(kind);
@@ -327,6 +364,7 @@ Suite parse_suite(const std::string& text, const std::string& base_dir, const st
   if (!j.contains("format") || j.at("format") != "footfall.suite")
     w.fail("format", "must be \"footfall.suite\"");
   if (!j.contains("version") || j.at("version") != 1) w.fail("version", "must be 1");
+  known_keys(w, j, kSuiteKeys, "");
   Suite s;
   s.text = text;
   s.name = string(w, member(w, j, "top level", "name"), "name");
@@ -358,6 +396,7 @@ Suite parse_suite(const std::string& text, const std::string& base_dir, const st
   if (j.contains("budget")) {
     const json& b = j.at("budget");
     if (!b.is_object()) w.fail("budget", "must be an object");
+    known_keys(w, b, kBudgetKeys, "budget");
     for (const auto& [key, value] : b.items()) {
       if (key == "max_steps")
         s.max_steps = static_cast<int>(integer(w, value, "budget.max_steps", 1, 10'000'000));
@@ -366,9 +405,6 @@ Suite parse_suite(const std::string& text, const std::string& base_dir, const st
       else if (key == "max_steps_without_progress")
         s.max_steps_without_progress =
             static_cast<int>(integer(w, value, "budget.max_steps_without_progress", 0, 10'000'000));
-      else
-        w.fail("budget." + key,
-               "unknown budget (expected max_steps, max_time_s, max_steps_without_progress)");
     }
   }
   if (j.contains("com_rules")) {
@@ -450,7 +486,9 @@ Suite parse_suite(const std::string& text, const std::string& base_dir, const st
         e.contains("robot") ? string(w, e.at("robot"), field + ".robot") : default_robot;
     if (e.contains("generate")) {
       // {generate: {kinds: "all" | [..] | kind: K, difficulties: [..] | difficulty: D, seed}}
+      known_keys(w, e, kGenerateEntryKeys, field);
       const json& g = e.at("generate");
+      known_keys(w, g, kGeneratorKeys, field + ".generate");
       std::vector<std::string> kinds;
       if (g.contains("kinds") && g.at("kinds") == "all") {
         for (auto k : terrain::curriculum_kind_names()) kinds.emplace_back(k);
@@ -501,9 +539,11 @@ Suite parse_suite(const std::string& text, const std::string& base_dir, const st
       const std::string mpath = resolve(base_dir, string(w, e.at("manifest"), field + ".manifest"));
       const json m =
           parse_json(io::read_file(mpath, "terrain manifest"), "terrain manifest '" + mpath + "'");
+      known_keys(w, e, kManifestEntryKeys, field);
       const Where mw{"terrain manifest '" + mpath + "'"};
       if (!m.is_object() || !m.contains("terrains") || !m.at("terrains").is_array())
         mw.fail("terrains", "must be an array");
+      known_keys(mw, m, kManifestKeys, "");
       std::set<std::string> wanted_names, wanted_kinds;
       if (e.contains("names"))
         for (const auto& n : e.at("names")) wanted_names.insert(string(w, n, field + ".names"));
@@ -516,6 +556,7 @@ Suite parse_suite(const std::string& text, const std::string& base_dir, const st
       for (std::size_t k = 0; k < m.at("terrains").size(); ++k) {
         const json& t = m.at("terrains")[k];
         const std::string mf = "terrains[" + std::to_string(k) + "]";
+        known_keys(mw, t, kManifestTerrainKeys, mf);
         const std::string name = string(mw, member(mw, t, mf, "name"), mf + ".name");
         const std::string kind = string(mw, member(mw, t, mf, "kind"), mf + ".kind");
         if (!wanted_names.count(name) && !wanted_kinds.count(kind)) continue;
@@ -545,6 +586,7 @@ Suite parse_suite(const std::string& text, const std::string& base_dir, const st
       for (const auto& n : wanted_kinds)
         if (!found.count(n)) w.fail(field + ".kinds", "no terrain of kind '" + n + "' in " + mpath);
     } else if (e.contains("file")) {
+      known_keys(w, e, kFileEntryKeys, field);
       TerrainCase c;
       c.file = resolve(base_dir, string(w, e.at("file"), field + ".file"));
       c.name = e.contains("name") ? string(w, e.at("name"), field + ".name")

@@ -4,15 +4,42 @@
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
+#include <span>
 #include <string>
+#include <string_view>
 
 namespace footfall::io {
+
+/// The keys one kind of JSON object may hold. Each format writes its table
+/// once, beside its parser, and the parser reads only keys of the table.
+using KeyTable = std::span<const std::string_view>;
+
+/// Edit distance between two keys (insertions, deletions, substitutions and
+/// swaps of neighbours each count 1; a key that is a prefix of the other, 3
+/// characters or more, counts 1).
+std::size_t key_distance(std::string_view a, std::string_view b);
+
+/// The key of `known` nearest to `key` (the first of equals); "" when `known` is empty.
+std::string_view nearest_key(std::string_view key, KeyTable known);
+
+/// @throws Error for the first key of `object` that `known` does not hold:
+/// `<source>: unknown key "seed" in <where> (did you mean "seeds"?)`, or with
+/// the known keys listed when none is near. `where` names the object
+/// ("scorers[0]"); "" is the top level. A non-object is left to the parser.
+void check_keys(const nlohmann::json& object, KeyTable known, const std::string& source,
+                const std::string& where);
 
 class JsonFields {
  public:
   JsonFields(const nlohmann::json& j, std::string context);
+  /// Also refuses keys not in `known` (check_keys); then reading a key that
+  /// is not in `known` is a bug in the parser (std::logic_error).
+  /// @param source names the file in the unknown-key message, `where` the object.
+  JsonFields(const nlohmann::json& j, std::string context, KeyTable known, std::string source,
+             std::string where = "");
 
   const nlohmann::json& at(const char* key) const;
+  bool has(const char* key) const;
   double number(const char* key) const;      ///< finite number
   long long integer(const char* key) const;  ///< whole number
   /// A whole number in [lo, hi], for an int field: never truncated.
@@ -20,6 +47,8 @@ class JsonFields {
   bool boolean(const char* key) const;
   std::string string(const char* key) const;
   JsonFields object(const char* key) const;
+  /// The object at `key`, its keys checked against `known`.
+  JsonFields object(const char* key, KeyTable known) const;
   /// An array of finite numbers of length `size` (−1: any length).
   Eigen::VectorXd vector(const char* key, Eigen::Index size) const;
 
@@ -27,8 +56,14 @@ class JsonFields {
   const std::string& context() const { return context_; }
 
  private:
+  void check_table(const char* key) const;
+
   const nlohmann::json& j_;
   std::string context_;
+  KeyTable known_{};
+  bool checked_{false};
+  std::string source_;
+  std::string where_;
 };
 
 /// Parses `text`; @throws Error "<source>: not valid JSON (...)".

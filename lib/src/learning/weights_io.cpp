@@ -15,6 +15,31 @@ namespace {
 
 using io::JsonFields;
 using nlohmann::json;
+using std::string_view_literals::operator""sv;
+
+// The keys of each object of the format: what the readers below read, and
+// all a file may hold. "checkpoint" is a checkpoint's own block (a checkpoint
+// also loads as a weights file).
+constexpr std::array kTopKeys{"format"sv,        "version"sv,  "feature_set"sv, "dimension"sv,
+                              "feature_names"sv, "scaling"sv,  "weights"sv,     "robot"sv,
+                              "grid"sv,          "com_rule"sv, "training"sv,    "transitions"sv,
+                              "diverged"sv,      "reward"sv,   "checkpoint"sv};
+constexpr std::array kScalingKeys{"mode"sv, "centre"sv, "scale"sv};
+constexpr std::array kRobotKeys{
+    "name"sv,           "body_length_m"sv,    "body_width_m"sv,      "thigh_length_m"sv,
+    "shank_length_m"sv, "nominal_height_m"sv, "max_step_height_m"sv, "grid_cell_m"sv,
+    "limits_rad"sv};
+constexpr std::array kLimitKeys{"abduction"sv, "flexion"sv, "knee"sv};
+constexpr std::array kGridKeys{"columns"sv, "rows"sv, "first_row"sv, "cell_m"sv};
+constexpr std::array kTrainingKeys{"alpha"sv,        "gamma"sv,           "epsilon"sv,
+                                   "trajectories"sv, "max_transitions"sv, "step_cap"sv,
+                                   "seed"sv,         "update"sv,          "target"sv};
+constexpr std::array kRewardKeys{"fall"sv, "stuck"sv, "fall_epsilon_m"sv, "progress_per_m"sv,
+                                 "step_cost"sv};
+constexpr std::array kCheckpointKeys{"episodes_done"sv, "episode_steps"sv, "rng_state"sv, "run"sv};
+constexpr std::array kRunKeys{"preset"sv, "terrain"sv, "start"sv, "goal"sv};
+constexpr std::array kRunTerrainKeys{"file"sv, "hash"sv, "cell_m"sv, "clearance_m"sv,
+                                     "max_surface_z_m"sv};
 
 json robot_to_json(const RobotModel& r) {
   const JointLimits& l = r.limits;
@@ -42,7 +67,7 @@ RobotModel robot_from_json(const JsonFields& f) {
   r.nominal_height_m = f.number("nominal_height_m");
   r.max_step_height_m = f.number("max_step_height_m");
   r.grid_cell_m = f.number("grid_cell_m");
-  const JsonFields lim = f.object("limits_rad");
+  const JsonFields lim = f.object("limits_rad", kLimitKeys);
   const Eigen::VectorXd ab = lim.vector("abduction", 2);
   const Eigen::VectorXd fl = lim.vector("flexion", 2);
   const Eigen::VectorXd kn = lim.vector("knee", 2);
@@ -94,6 +119,36 @@ TrainOptions training_from_json(const JsonFields& f, FeatureSet set, Scaling sca
   return t;
 }
 
+json run_to_json(const RunInputs& r) {
+  json terrain = nullptr;
+  if (r.terrain) {
+    terrain = {{"file", r.terrain->file},
+               {"hash", r.terrain->hash},
+               {"cell_m", r.terrain->cell_m},
+               {"clearance_m", r.terrain->clearance_m}};
+    if (r.terrain->max_surface_z_m) terrain["max_surface_z_m"] = *r.terrain->max_surface_z_m;
+  }
+  return {{"preset", r.preset},
+          {"terrain", terrain},
+          {"start", {r.start_W.x(), r.start_W.y()}},
+          {"goal", {r.goal_W.x(), r.goal_W.y()}}};
+}
+
+RunInputs run_from_json(const JsonFields& f) {
+  RunInputs r;
+  r.preset = f.string("preset");
+  const Eigen::VectorXd start = f.vector("start", 2), goal = f.vector("goal", 2);
+  r.start_W = start;
+  r.goal_W = goal;
+  if (f.at("terrain").is_null()) return r;
+  const JsonFields t = f.object("terrain", kRunTerrainKeys);
+  RunTerrain terrain{t.string("file"), t.string("hash"), t.number("cell_m"),
+                     t.number("clearance_m"), std::nullopt};
+  if (t.has("max_surface_z_m")) terrain.max_surface_z_m = t.number("max_surface_z_m");
+  r.terrain = std::move(terrain);
+  return r;
+}
+
 }  // namespace
 
 std::string weights_to_json(const WeightsFile& w) {
@@ -132,27 +187,31 @@ std::string weights_to_json(const WeightsFile& w) {
 
 WeightsFile weights_from_json(const std::string& text, const std::string& source) {
   const json j = io::parse_json(text, source);
-  const JsonFields f(j, source);
-  if (f.string("format") != kWeightsFormat)
-    f.fail("format is '" + f.string("format") + "', expected '" + std::string(kWeightsFormat) +
-           "'");
-  if (f.integer("version") != kWeightsVersion)
-    f.fail("version " + std::to_string(f.integer("version")) + " is not supported (expected " +
-           std::to_string(kWeightsVersion) + ")");
+  {
+    // Another kind of file is named as such before its keys are looked at.
+    const JsonFields head(j, source);
+    if (head.string("format") != kWeightsFormat)
+      head.fail("format is '" + head.string("format") + "', expected '" +
+                std::string(kWeightsFormat) + "'");
+    if (head.integer("version") != kWeightsVersion)
+      head.fail("version " + std::to_string(head.integer("version")) +
+                " is not supported (expected " + std::to_string(kWeightsVersion) + ")");
+  }
+  const JsonFields f(j, source, kTopKeys, source);
   const FeatureSet set = named(f, "feature_set", feature_set_from_string);
   const int n = feature_dimension(set);
   if (f.integer("dimension") != n)
     f.fail("dimension " + std::to_string(f.integer("dimension")) + " does not match feature set " +
            std::string(to_string(set)) + " (" + std::to_string(n) + ")");
-  const JsonFields sc = f.object("scaling");
+  const JsonFields sc = f.object("scaling", kScalingKeys);
   FeatureScaling scaling{named(sc, "mode", scaling_from_string), sc.vector("centre", n),
                          sc.vector("scale", n)};
   if ((scaling.scale.array() <= 0.0).any()) sc.fail("a scale is not positive");
   const Eigen::VectorXd weights = f.vector("weights", n);
   const Scaling mode = scaling.mode;
   WeightsFile w{ValueFunction(set, std::move(scaling), weights)};
-  w.robot = robot_from_json(f.object("robot"));
-  const JsonFields g = f.object("grid");
+  w.robot = robot_from_json(f.object("robot", kRobotKeys));
+  const JsonFields g = f.object("grid", kGridKeys);
   constexpr int kBig = std::numeric_limits<int>::max();
   w.grid = ActionGrid{g.int_in("columns", -kBig, kBig), g.int_in("rows", -kBig, kBig),
                       g.int_in("first_row", -kBig, kBig), g.number("cell_m")};
@@ -162,11 +221,11 @@ WeightsFile weights_from_json(const std::string& text, const std::string& source
     g.fail(e.what());
   }
   w.com_rule = named(f, "com_rule", com_rule_from_string);
-  w.training = training_from_json(f.object("training"), set, mode);
+  w.training = training_from_json(f.object("training", kTrainingKeys), set, mode);
   w.transitions = f.integer("transitions");
   w.diverged = f.boolean("diverged");
-  if (j.contains("reward")) {
-    const JsonFields r = f.object("reward");
+  if (f.has("reward")) {
+    const JsonFields r = f.object("reward", kRewardKeys);
     w.reward.fall_reward = r.number("fall");
     w.reward.stuck_reward = r.number("stuck");
     w.reward.fall_epsilon_m = r.number("fall_epsilon_m");
@@ -230,8 +289,10 @@ void save_checkpoint(const std::string& path, const Checkpoint& c) {
   json j = json::parse(weights_to_json(c.weights));
   json rng = json::array();
   for (std::uint64_t s : c.rng_state) rng.push_back(std::to_string(s));  // exact, as text
-  j["checkpoint"] = {
-      {"episodes_done", c.episodes_done}, {"episode_steps", c.episode_steps}, {"rng_state", rng}};
+  j["checkpoint"] = {{"episodes_done", c.episodes_done},
+                     {"episode_steps", c.episode_steps},
+                     {"rng_state", rng},
+                     {"run", run_to_json(c.run)}};
   io::write_file_atomic(path, j.dump(2) + "\n");
 }
 
@@ -239,9 +300,9 @@ Checkpoint load_checkpoint(const std::string& path) {
   const std::string source = "checkpoint '" + path + "'";
   const std::string text = io::read_file(path, "checkpoint", io::kMaxSmallInputBytes);
   const json j = io::parse_json(text, source);
-  Checkpoint c{weights_from_json(text, source), 0, {}, {}};
-  const JsonFields f(j, source);
-  const JsonFields k = f.object("checkpoint");
+  Checkpoint c{weights_from_json(text, source), 0, {}, {}, {}};
+  const JsonFields f(j, source, kTopKeys, source);
+  const JsonFields k = f.object("checkpoint", kCheckpointKeys);
   c.episodes_done = k.int_in("episodes_done", 0, c.weights.training.trajectories);
   const Eigen::VectorXd steps = k.vector("episode_steps", c.episodes_done);
   for (Eigen::Index i = 0; i < steps.size(); ++i) {
@@ -261,6 +322,7 @@ Checkpoint load_checkpoint(const std::string& path) {
       k.fail("'rng_state'[" + std::to_string(i) + "] '" + v + "' is not a whole number");
     c.rng_state[i] = x;
   }
+  c.run = run_from_json(k.object("run", kRunKeys));
   return c;
 }
 

@@ -4,9 +4,11 @@
 /// and scales, the robot, the action grid, the COM rule and the training
 /// settings that produced it.
 
+#include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -63,8 +65,30 @@ void save_weights(const std::string& path, const WeightsFile& w);
 /// @throws Error naming the file when it is missing, unreadable or invalid.
 WeightsFile load_weights(const std::string& path);
 
+/// The terrain a run trained on: the file as given, its content hash and how
+/// it was sampled into footholds.
+struct RunTerrain {
+  std::string file;
+  std::string hash;  ///< of the file's bytes ("fnv1a64:<16 hex digits>")
+  double cell_m{0.0};
+  double clearance_m{0.0};
+  std::optional<double> max_surface_z_m;
+};
+
+/// What decides a training run's result besides the weights file's own
+/// robot, grid, COM rule, training options and reward: its preset, its
+/// ground (flat when `terrain` is empty) and the ends of its straight path.
+/// A resume must give the same.
+struct RunInputs {
+  std::string preset{"footfall"};
+  std::optional<RunTerrain> terrain;
+  Eigen::Vector2d start_W{Eigen::Vector2d::Zero()};  ///< [m]
+  Eigen::Vector2d goal_W{Eigen::Vector2d::Zero()};   ///< [m]
+};
+
 /// A training run stopped between episodes: the weights file so far plus
-/// what a resume needs (episodes done, their steps, the generator state).
+/// what a resume needs (episodes done, their steps, the generator state) and
+/// the inputs it must be given again (`run`, "checkpoint.run" in the file).
 /// Its `weights` block is a complete weights file (format footfall.weights),
 /// so a checkpoint also loads with load_weights.
 struct Checkpoint {
@@ -72,6 +96,7 @@ struct Checkpoint {
   int episodes_done{0};
   std::vector<int> episode_steps;
   std::array<std::uint64_t, 4> rng_state{};
+  RunInputs run{};
 };
 /// Written atomically: an interrupted write leaves the previous checkpoint.
 void save_checkpoint(const std::string& path, const Checkpoint& c);
