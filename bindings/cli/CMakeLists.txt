@@ -7,6 +7,7 @@ add_executable(footfall
   bench_command.cpp
   interrupt.cpp
   progress.cpp
+  run_inputs.cpp
   model_options.cpp
   navigation.cpp
   report_table.cpp

@@ -15,6 +15,7 @@
 #include "navigation.hpp"
 #include "progress.hpp"
 #include "report_table.hpp"
+#include "run_inputs.hpp"
 #include "terrain_walks.hpp"
 
 namespace footfall::cli {
@@ -59,9 +60,14 @@ Args train_args() {
       {"step-cost", "C", "navigation: cost of every stable step (> 0 also makes the goal terminal)",
        "0"},
       {"checkpoint", "FILE",
-       "save the run here every --checkpoint-every trajectories and on SIGINT/SIGTERM", ""},
+       "save the run here every --checkpoint-every trajectories and on SIGINT/SIGTERM (plain "
+       "training, with or without --terrain; not the experiment presets or navigation)",
+       ""},
       {"checkpoint-every", "N", "trajectories between checkpoints", "10"},
-      {"resume", "FILE", "continue the run saved in this checkpoint (to the same final weights)",
+      {"resume", "FILE",
+       "continue the run saved in this checkpoint (to the same final weights); give the same "
+       "--terrain (checked by content), --start, --goal and sampling options; not for the "
+       "experiment presets or navigation",
        ""},
   };
   for (auto& s : model_option_specs("incentre")) specs.push_back(s);
@@ -110,9 +116,11 @@ TrainOptions train_options(const Args& a, std::string& com) {
 }
 
 int run_experiment(const Args& a, const std::string& preset) {
-  for (const char* single : {"out", "features", "scaling", "update", "target", "alpha", "gamma",
-                             "epsilon", "com", "seed", "transitions", "robot", "grid", "terrain",
-                             "start", "goal", "cell", "max-surface-z"})
+  for (const char* single :
+       {"out",        "features",         "scaling", "update", "target",      "alpha",
+        "gamma",      "epsilon",          "com",     "seed",   "transitions", "robot",
+        "grid",       "terrain",          "start",   "goal",   "cell",        "max-surface-z",
+        "checkpoint", "checkpoint-every", "resume"})
     if (a.given(single))
       throw Error(std::string("option '--") + single + "' does not apply to --preset " + preset);
   ReportOptions o;
@@ -178,9 +186,9 @@ int train_command(std::span<char* const> argv) {
       if (a.given(o))
         throw Error(std::string("option '--") + o + "' applies to --preset navigation only");
   if (a.str("preset") == "navigation") {
-    for (const char* single :
-         {"features", "scaling", "update", "target", "epsilon", "com", "transitions", "robot",
-          "grid", "terrain", "start", "goal", "cell", "max-surface-z", "json"})
+    for (const char* single : {"features", "scaling", "update", "target", "epsilon", "com",
+                               "transitions", "robot", "grid", "terrain", "start", "goal", "cell",
+                               "max-surface-z", "json", "checkpoint", "checkpoint-every", "resume"})
       if (a.given(single))
         throw Error(std::string("option '--") + single + "' does not apply to --preset navigation");
     NavigationOptions o;
@@ -206,8 +214,9 @@ int train_command(std::span<char* const> argv) {
     return 0;
   }
   if (a.str("preset") == "terrain-kinds") {
-    for (const char* single : {"out", "com", "seed", "transitions", "robot", "grid", "terrain",
-                               "start", "goal", "cell", "max-surface-z"})
+    for (const char* single :
+         {"out", "com", "seed", "transitions", "robot", "grid", "terrain", "start", "goal", "cell",
+          "max-surface-z", "checkpoint", "checkpoint-every", "resume"})
       if (a.given(single))
         throw Error(std::string("option '--") + single +
                     "' does not apply to --preset terrain-kinds");
@@ -244,6 +253,9 @@ int train_command(std::span<char* const> argv) {
   const StepModel model = resumed ? make_model(a, resumed->weights.com_rule,
                                                &resumed->weights.robot, &resumed->weights.grid)
                                   : make_model(a, com_rule_from_string(com));
+  // What the run is given besides its options; a resume must give the same.
+  const RunInputs run = run_inputs(a, model, resumed ? resumed->run.preset : a.str("preset"));
+  if (resumed) check_resume_inputs(a.str("resume"), resumed->run, run);
   TrainState state = initial_train_state(model, t);
   if (resumed) {
     state.value = resumed->weights.value;
@@ -261,7 +273,7 @@ int train_command(std::span<char* const> argv) {
                     Checkpoint{WeightsFile{st.value, model.config().robot, model.config().grid,
                                            model.config().com_rule, t, st.transitions, st.diverged,
                                            model.config().reward},
-                               st.episodes_done, st.episode_steps, st.rng.state()});
+                               st.episodes_done, st.episode_steps, st.rng.state(), run});
   };
   const InterruptGuard interrupts;
   Progress bar("training", t.trajectories, a.flag("quiet"));
@@ -278,10 +290,8 @@ int train_command(std::span<char* const> argv) {
       std::fprintf(stderr, "footfall: interrupted after %d trajectories; no --checkpoint given\n",
                    state.episodes_done);
     } else {
-      std::fprintf(stderr,
-                   "footfall: interrupted after %d trajectories; resume with footfall train "
-                   "--resume %s\n",
-                   state.episodes_done, checkpoint.c_str());
+      std::fprintf(stderr, "footfall: interrupted after %d trajectories; resume with %s\n",
+                   state.episodes_done, resume_command(checkpoint, run).c_str());
     }
     return 130;
   }
