@@ -11,10 +11,10 @@
 namespace footfall::bench {
 namespace {
 
-using nlohmann::json;
 using footfall::testing::expect_error;
 using footfall::testing::TempDir;
 using footfall::testing::write_text;
+using nlohmann::json;
 
 /// A valid suite with an object of every kind the format has: a scorer
 /// object, a budget, a generated entry with sampling options and a random
@@ -40,13 +40,15 @@ TEST(SuiteKeys, AnUnknownKeyAnywhereNamesItAndTheNearestKnownOne) {
   const Typo typos[] = {
       {"/seed", "unknown key \"seed\" at the top level (did you mean \"seeds\"?)"},
       {"/budgets", "unknown key \"budgets\" at the top level (did you mean \"budget\"?)"},
-      {"/lookahead", "unknown key \"lookahead\" at the top level (did you mean \"lookahead_steps\"?)"},
+      {"/lookahead",
+       "unknown key \"lookahead\" at the top level (did you mean \"lookahead_steps\"?)"},
       {"/budget/max_step", "unknown key \"max_step\" in budget (did you mean \"max_steps\"?)"},
       {"/scorers/1/wieghts", "unknown key \"wieghts\" in scorers[1] (did you mean \"weights\"?)"},
       {"/terrains/0/pair", "unknown key \"pair\" in terrains[0] (did you mean \"pairs\"?)"},
       {"/terrains/0/generate/dificulty",
        "unknown key \"dificulty\" in terrains[0].generate (did you mean \"difficulty\"?)"},
-      {"/terrains/0/sample/cel", "unknown key \"cel\" in terrains[0].sample (did you mean \"cell\"?)"},
+      {"/terrains/0/sample/cel",
+       "unknown key \"cel\" in terrains[0].sample (did you mean \"cell\"?)"},
       {"/terrains/0/pairs/goalbox",
        "unknown key \"goalbox\" in terrains[0].pairs (did you mean \"goal_box\"?)"},
       {"/terrains/1/difficuly",

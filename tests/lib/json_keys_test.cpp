@@ -26,7 +26,7 @@ TEST(JsonKeys, DistanceCountsEditsSwapsAndPrefixes) {
   EXPECT_EQ(io::key_distance("seeds", "seeds"), 0u);
   EXPECT_EQ(io::key_distance("seed", "seeds"), 1u);
   EXPECT_EQ(io::key_distance("budgets", "budget"), 1u);
-  EXPECT_EQ(io::key_distance("lenght", "length"), 1u);  // two letters swapped
+  EXPECT_EQ(io::key_distance("lenght", "length"), 1u);              // two letters swapped
   EXPECT_EQ(io::key_distance("lookahead", "lookahead_steps"), 1u);  // a prefix
   EXPECT_EQ(io::key_distance("ab", "abcdef"), 4u);  // too short to count as a prefix
   EXPECT_EQ(io::key_distance("abc", "xyz"), 3u);
@@ -82,23 +82,19 @@ TEST(JsonKeys, WeightsFilesRefuseUnknownKeysAtEveryLevel) {
   };
   expect_error([&] { (void)weights_from_json(with("/weight"_json_pointer, 1), "w.json"); },
                {"w.json: unknown key \"weight\" at the top level (did you mean \"weights\"?)"});
-  expect_error(
-      [&] { (void)weights_from_json(with("/robot/nmae"_json_pointer, "x"), "w.json"); },
-      {"w.json: unknown key \"nmae\" in robot (did you mean \"name\"?)"});
+  expect_error([&] { (void)weights_from_json(with("/robot/nmae"_json_pointer, "x"), "w.json"); },
+               {"w.json: unknown key \"nmae\" in robot (did you mean \"name\"?)"});
   expect_error(
       [&] { (void)weights_from_json(with("/robot/limits_rad/kne"_json_pointer, 1), "w.json"); },
       {"unknown key \"kne\" in robot.limits_rad (did you mean \"knee\"?)"});
-  expect_error(
-      [&] { (void)weights_from_json(with("/training/sed"_json_pointer, 1), "w.json"); },
-      {"unknown key \"sed\" in training (did you mean \"seed\"?)"});
+  expect_error([&] { (void)weights_from_json(with("/training/sed"_json_pointer, 1), "w.json"); },
+               {"unknown key \"sed\" in training (did you mean \"seed\"?)"});
   expect_error([&] { (void)weights_from_json(with("/grid/cols"_json_pointer, 1), "w.json"); },
                {"unknown key \"cols\" in grid"});
-  expect_error(
-      [&] { (void)weights_from_json(with("/scaling/scales"_json_pointer, 1), "w.json"); },
-      {"unknown key \"scales\" in scaling (did you mean \"scale\"?)"});
-  expect_error(
-      [&] { (void)weights_from_json(with("/reward/stuk"_json_pointer, 1), "w.json"); },
-      {"unknown key \"stuk\" in reward (did you mean \"stuck\"?)"});
+  expect_error([&] { (void)weights_from_json(with("/scaling/scales"_json_pointer, 1), "w.json"); },
+               {"unknown key \"scales\" in scaling (did you mean \"scale\"?)"});
+  expect_error([&] { (void)weights_from_json(with("/reward/stuk"_json_pointer, 1), "w.json"); },
+               {"unknown key \"stuk\" in reward (did you mean \"stuck\"?)"});
   // Another format is named as such, not by its keys.
   json plan = good;
   plan["format"] = "footfall.plan";
