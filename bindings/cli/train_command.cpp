@@ -253,8 +253,13 @@ int train_command(std::span<char* const> argv) {
   const StepModel model = resumed ? make_model(a, resumed->weights.com_rule,
                                                &resumed->weights.robot, &resumed->weights.grid)
                                   : make_model(a, com_rule_from_string(com));
-  // What the run is given besides its options; a resume must give the same.
-  const RunInputs run = run_inputs(a, model, resumed ? resumed->run.preset : a.str("preset"));
+  const std::string checkpoint =
+      a.given("checkpoint") ? a.str("checkpoint") : (resumed ? a.str("resume") : "");
+  // What the run is given besides its options, which a resume must give
+  // again; only a checkpointed run reads the terrain a second time, for its hash.
+  const RunInputs run = checkpoint.empty()
+                            ? RunInputs{}
+                            : run_inputs(a, model, resumed ? resumed->run.preset : a.str("preset"));
   if (resumed) check_resume_inputs(a.str("resume"), resumed->run, run);
   TrainState state = initial_train_state(model, t);
   if (resumed) {
@@ -265,8 +270,6 @@ int train_command(std::span<char* const> argv) {
     state.transitions = resumed->weights.transitions;
     state.diverged = resumed->weights.diverged;
   }
-  const std::string checkpoint =
-      a.given("checkpoint") ? a.str("checkpoint") : (resumed ? a.str("resume") : "");
   const int every = static_cast<int>(a.integer("checkpoint-every", 1, 1'000'000));
   const auto save = [&](const TrainState& st) {
     save_checkpoint(checkpoint,
