@@ -55,7 +55,7 @@ target_link_libraries(footfall_planners_tests PRIVATE footfall::planners footfal
                       footfall_warnings)
 gtest_discover_tests(footfall_planners_tests DISCOVERY_TIMEOUT 60)
 
-add_executable(footfall_bench_tests bench/suite_test.cpp)
+add_executable(footfall_bench_tests bench/suite_test.cpp bench/output_folder_test.cpp)
 target_link_libraries(footfall_bench_tests PRIVATE footfall::bench footfall_test_support
                       GTest::gtest_main footfall_warnings)
 gtest_discover_tests(footfall_bench_tests DISCOVERY_TIMEOUT 60)

@@ -2,14 +2,18 @@
 
 #include "footfall/bench/outputs.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +21,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <random>
 #include <set>
 #include <sstream>
 
@@ -43,6 +48,18 @@ std::string fmt(double v, const char* format) {
 }
 
 bool ok(const RunRow& r) { return r.status == PlanStatus::kSuccess; }
+
+/// FNV-1a, 64 bits, as 16 hex digits: tells whether an input changed.
+std::string content_hash(std::string_view bytes) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (char c : bytes) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 0x100000001b3ULL;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
 
 /// Kinds and scorers in the order they first appear.
 std::vector<std::string> kinds_of(const std::vector<RunRow>& rows) {
@@ -187,6 +204,21 @@ SuiteInfo SuiteInfo::of(const Suite& s) {
   i.lookahead_steps = s.lookahead_steps;
   i.body_path_planner = s.body_path_planner;
   i.total_runs = s.run_count();
+  i.inputs.emplace_back("suite text", content_hash(s.text));
+  for (const ScorerSpec& k : s.scorers)
+    if (!k.weights_path.empty())
+      i.inputs.emplace_back(
+          "weights file of scorer '" + k.label + "'",
+          content_hash(io::read_file(k.weights_path, "weights file", io::kMaxSmallInputBytes)));
+  for (const TerrainCase& t : s.terrains) {
+    if (t.file.empty()) continue;
+    try {
+      i.inputs.emplace_back("file of terrain '" + t.name + "'",
+                            content_hash(io::read_file(t.file, "terrain file")));
+    } catch (const Error& e) {
+      throw Error("terrain '" + t.name + "': " + e.what());
+    }
+  }
   return i;
 }
 
@@ -527,19 +559,27 @@ std::string margin_plot_png(const SuiteInfo& s, const std::vector<RunRow>& rows)
 
 namespace {
 
+constexpr std::string_view kRunsFile = "runs.csv";
+constexpr std::string_view kPartialRunsFile = "runs.partial.csv";
+
 json info_json(const SuiteInfo& s, const Shard& shard, int threads, double seconds,
-               std::size_t rows, const std::vector<std::string>& pictures) {
+               std::size_t rows, const std::vector<std::string>& pictures, bool complete) {
   json scorers = json::array();
   for (const ScorerSpec& k : s.scorers)
     scorers.push_back({{"name", k.label}, {"type", k.type}, {"weights", k.weights_path}});
   json com = json::array();
   for (ComRule c : s.com_rules) com.push_back(std::string(to_string(c)));
+  json inputs = json::object();
+  for (const auto& [what, hash] : s.inputs) inputs[what] = hash;
   return {{"format", "footfall.bench"},
           {"version", 1},
           {"footfall_version", std::string(footfall::version())},
+          {"complete", complete},
+          {"runs_file", complete ? kRunsFile : kPartialRunsFile},
           {"suite", s.name},
           {"suite_file", s.path},
           {"suite_text", s.text},
+          {"inputs", inputs},
           {"scorers", scorers},
           {"compare", s.compare ? json::array({s.compare->first, s.compare->second}) : json()},
           {"com_rules", com},
@@ -578,10 +618,51 @@ bool is_system_folder(const fs::path& p) {
   return kSystem.contains(t) || lib || t.rfind("/proc/", 0) == 0 || t.rfind("/sys/", 0) == 0;
 }
 
-void make_output_folder(const std::string& dir) {
+/// The folder a path names, symlinks resolved, without a trailing separator.
+fs::path folder_path(const std::string& dir) {
   std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw Error("output folder '" + dir + "': " + ec.message());
+  fs::path p = fs::weakly_canonical(fs::absolute(dir), ec);
+  if (ec) p = fs::absolute(dir).lexically_normal();
+  while (p.filename().empty() && p.has_parent_path() && p.parent_path() != p) p = p.parent_path();
+  return p;
+}
+
+bool is_nonempty_folder(const fs::path& dir) {
+  std::error_code ec;
+  return fs::is_directory(dir, ec) && !fs::is_empty(dir, ec);
+}
+
+/// A new, empty folder `<target><infix>XXXXXX` beside `target`.
+fs::path make_sibling(const fs::path& target, std::string_view infix) {
+  static constexpr char kChars[] = "abcdefghijklmnopqrstuvwxyz0123456789";
+  std::random_device rd;
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    std::string name = target.filename().string() + std::string(infix);
+    for (int k = 0; k < 6; ++k) name += kChars[rd() % (sizeof kChars - 1)];
+    const fs::path p = target.parent_path() / name;
+    if (::mkdir(p.c_str(), 0777) == 0) return p;
+    if (errno != EEXIST)
+      throw Error("output folder " + quote_name(target.string()) + ": cannot create " +
+                  quote_name(p.string()) + ": " + std::strerror(errno));
+  }
+  throw Error("output folder " + quote_name(target.string()) + ": no free temporary name");
+}
+
+/// Moves the named entries from one folder to another (same file system).
+void move_entries(const fs::path& from, const fs::path& to, const std::vector<std::string>& names) {
+  for (const std::string& n : names) fs::rename(from / n, to / n);
+}
+
+/// Removes what footfall wrote in a replaced folder, then the folder if that
+/// left it empty (anything else in it stays).
+void remove_old_outputs(const fs::path& old) {
+  std::error_code ec;
+  std::vector<fs::path> ours;
+  for (const auto& e : fs::directory_iterator(old, ec))
+    if (is_output_file(e.path().filename().string()) && !e.is_directory(ec))
+      ours.push_back(e.path());
+  for (const fs::path& p : ours) fs::remove(p, ec);
+  fs::remove(old, ec);  // fails, harmlessly, when something else is left
 }
 
 /// Everything but the plan pictures, into an existing folder.
@@ -593,7 +674,7 @@ void write_all(const std::string& dir, const SuiteInfo& s, const std::vector<Run
   // merge of shards writes what one unsharded run writes.
   const std::vector<RunRow> rows = parse_runs_csv(csv, "runs.csv");
   const fs::path d(dir);
-  io::write_file_atomic((d / "runs.csv").string(), csv);
+  io::write_file_atomic((d / kRunsFile).string(), csv);
   io::write_file_atomic((d / "summary.md").string(),
                         summary_markdown(s, rows, pictures, seconds, threads));
   io::write_file_atomic((d / "ompl.log").string(), ompl_log(s, rows, seconds));
@@ -601,10 +682,135 @@ void write_all(const std::string& dir, const SuiteInfo& s, const std::vector<Run
   io::write_file_atomic((d / "margin.png").string(), margin_plot_png(s, rows));
   io::write_file_atomic(
       (d / "bench.json").string(),
-      info_json(s, shard, threads, seconds, rows.size(), pictures).dump(1) + "\n");
+      info_json(s, shard, threads, seconds, rows.size(), pictures, true).dump(1) + "\n");
+}
+
+/// The pictures of a result, written into `dir`; their names sorted, as a merge lists them.
+std::vector<std::string> write_pictures(const std::string& dir, const BenchResult& r) {
+  std::vector<std::string> pictures;
+  for (const Picture& p : r.pictures) {
+    io::write_file_atomic((fs::path(dir) / p.file).string(), p.png);
+    pictures.push_back(p.file);
+  }
+  std::sort(pictures.begin(), pictures.end());
+  return pictures;
+}
+
+json read_bench_json(const fs::path& dir, const std::string& what) {
+  const std::string info_path = (dir / "bench.json").string();
+  try {
+    return json::parse(io::read_file(info_path, "bench output", io::kMaxSmallInputBytes));
+  } catch (const json::exception& e) {
+    throw Error(what + ": '" + info_path + "' is not valid JSON (" + e.what() + ")");
+  } catch (const Error&) {
+    throw Error(what + ": '" + dir.string() + "' holds no bench.json (not a bench output folder)");
+  }
 }
 
 }  // namespace
+
+bool is_output_file(std::string_view name) {
+  static constexpr std::array<std::string_view, 7> kFiles = {
+      kRunsFile,    kPartialRunsFile, "summary.md", "ompl.log",
+      "bench.json", "success.png",    "margin.png"};
+  for (std::string_view f : kFiles) {
+    if (name == f) return true;
+    // A temporary name of io::write_file_atomic left by a killed write.
+    if (name.starts_with(f) && name.substr(f.size()).starts_with(".tmp.")) return true;
+  }
+  return is_picture_name(name) || (name.find(".png.tmp.") != std::string_view::npos &&
+                                   is_picture_name(name.substr(0, name.find(".png.tmp.") + 4)));
+}
+
+bool is_output_folder(const std::string& dir) {
+  const fs::path info = fs::path(dir) / "bench.json";
+  if (!io::regular_file_problem(info.string()).empty()) return false;
+  try {
+    const json j =
+        json::parse(io::read_file(info.string(), "bench output", io::kMaxSmallInputBytes));
+    return j.is_object() && j.value("format", std::string()) == "footfall.bench";
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+void write_folder_atomic(const std::string& dir,
+                         const std::function<void(const std::string& tmp_dir)>& fill) {
+  const fs::path target = folder_path(dir);
+  const std::string name = "output folder " + quote_name(dir);
+  if (target == target.root_path()) throw Error(name + " is the root folder");
+  std::error_code ec;
+  fs::create_directories(target.parent_path(), ec);
+  if (ec) throw Error(name + ": " + ec.message());
+  const bool exists = fs::exists(target, ec);
+  if (exists && !fs::is_directory(target, ec)) throw Error(name + " is a file, not a folder");
+  const bool replace = is_nonempty_folder(target);
+  if (replace && !is_output_folder(target.string()))
+    throw Error(name + " holds files and no footfall bench.json; choose a new or empty folder");
+
+  const fs::path tmp = make_sibling(target, ".tmp-");
+  struct stat old_mode {};
+  if (exists && ::stat(target.c_str(), &old_mode) == 0)
+    ::chmod(tmp.c_str(), old_mode.st_mode & 07777);
+  try {
+    fill(tmp.string());
+  } catch (...) {
+    fs::remove_all(tmp, ec);
+    throw;
+  }
+  const auto fail = [&](const std::string& what, int err) {
+    fs::remove_all(tmp, ec);
+    throw Error(name + ": " + what + ": " + std::strerror(err));
+  };
+  if (!replace) {  // missing or empty: rename(2) replaces an empty folder
+    if (::rename(tmp.c_str(), target.c_str()) != 0)
+      fail("cannot rename the new folder into place", errno);
+    return;
+  }
+  // The user's own entries go into the new folder, so that no reader of the
+  // new folder misses them.
+  std::vector<std::string> theirs;
+  for (const auto& e : fs::directory_iterator(target, ec))
+    if (!is_output_file(e.path().filename().string()))
+      theirs.push_back(e.path().filename().string());
+  if (ec) fail("cannot list it", ec.value());
+  try {
+    move_entries(target, tmp, theirs);
+  } catch (const fs::filesystem_error& e) {
+    std::vector<std::string> back;
+    for (const std::string& n : theirs)
+      if (fs::exists(tmp / n, ec)) back.push_back(n);
+    move_entries(tmp, target, back);
+    fail("cannot move its other files into the new folder", e.code().value());
+  }
+  fs::path old = tmp;
+  if (::renameat2(AT_FDCWD, tmp.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) != 0) {
+    const int err = errno;
+    const bool unsupported = err == EINVAL || err == ENOSYS || err == ENOTSUP;
+    if (unsupported) {
+      // No atomic exchange here (NFS, some FUSE folders): the old folder goes
+      // aside, the new one takes its name; for that moment there is neither.
+      old = make_sibling(target, ".old-");
+      if (::rename(target.c_str(), old.c_str()) == 0) {
+        if (::rename(tmp.c_str(), target.c_str()) == 0) {
+          remove_old_outputs(old);
+          return;
+        }
+        const int e2 = errno;
+        ::rename(old.c_str(), target.c_str());
+        move_entries(tmp, target, theirs);
+        fail("cannot rename the new folder into place", e2);
+      }
+      const int e2 = errno;
+      fs::remove(old, ec);
+      move_entries(tmp, target, theirs);
+      fail("cannot rename the old folder aside", e2);
+    }
+    move_entries(tmp, target, theirs);
+    fail("cannot exchange the new folder with the old one", err);
+  }
+  remove_old_outputs(old);
+}
 
 void check_output_folder(const std::string& dir, std::string_view what) {
   const std::string name = std::string(what) + " " + quote_name(dir);
@@ -617,7 +823,12 @@ void check_output_folder(const std::string& dir, std::string_view what) {
   if (is_system_folder(given) || (!ec && is_system_folder(canonical)))
     throw Error(name + " is a system folder (" + canonical.string() +
                 "); choose a folder of its own");
-  const fs::path base = existing_ancestor(dir);
+  if (is_nonempty_folder(dir) && !is_output_folder(dir))
+    throw Error(name +
+                " holds files and no footfall bench.json (not a bench output folder); footfall "
+                "replaces its output folder as a whole, so choose a new or empty folder");
+  // The folder is replaced by a sibling: its parent must take new entries.
+  const fs::path base = existing_ancestor(folder_path(dir).parent_path());
   if (!fs::is_directory(base, ec))
     throw Error(name + ": " + quote_name(base.string()) + " is not a folder");
   if (::access(base.c_str(), W_OK | X_OK) != 0)
@@ -634,14 +845,91 @@ bool is_picture_name(std::string_view name) {
 
 void write_outputs(const std::string& dir, const SuiteInfo& s, const BenchResult& r,
                    const Shard& shard, int threads) {
-  make_output_folder(dir);
+  check_output_folder(dir, "output folder");
+  write_folder_atomic(dir, [&](const std::string& tmp) {
+    write_all(tmp, s, r.rows, write_pictures(tmp, r), shard, threads, r.seconds);
+  });
+}
+
+void write_partial_outputs(const std::string& dir, const SuiteInfo& s, const BenchResult& r,
+                           const Shard& shard, int threads) {
+  check_output_folder(dir, "output folder");
+  write_folder_atomic(dir, [&](const std::string& tmp) {
+    const std::vector<std::string> pictures = write_pictures(tmp, r);
+    const fs::path d(tmp);
+    io::write_file_atomic((d / kPartialRunsFile).string(), runs_csv(r.rows));
+    io::write_file_atomic(
+        (d / "bench.json").string(),
+        info_json(s, shard, threads, r.seconds, r.rows.size(), pictures, false).dump(1) + "\n");
+  });
+}
+
+ResumeState read_resume_state(const std::string& dir, const SuiteInfo& s, const Shard& shard) {
+  ResumeState state;
+  std::error_code ec;
+  if (!fs::exists(dir, ec) || (fs::is_directory(dir, ec) && fs::is_empty(dir, ec))) return state;
+  const std::string what = "--resume: " + quote_name(dir);
+  if (!is_output_folder(dir))
+    throw Error(what + " is not a footfall bench output folder (no bench.json)");
+  const json j = read_bench_json(dir, what);
+  bool complete = true;
+  long long runs = 0;
   std::vector<std::string> pictures;
-  for (const Picture& p : r.pictures) {
-    io::write_file_atomic((fs::path(dir) / p.file).string(), p.png);
-    pictures.push_back(p.file);
+  try {
+    const std::string suite = j.at("suite").get<std::string>();
+    if (suite != s.name)
+      throw Error("holds a run of suite " + quote_name(suite) + ", not " + quote_name(s.name));
+    if (j.at("suite_text").get<std::string>() != s.text)
+      throw Error("holds a run of another text of suite " + quote_name(s.name) +
+                  " (the suite file changed since)");
+    const long long index = j.at("shard")[0].get<long long>();
+    const long long count = j.at("shard")[1].get<long long>();
+    if (index != shard.index || count != shard.count)
+      throw Error("holds shard " + std::to_string(index) + "/" + std::to_string(count) +
+                  ", not shard " + std::to_string(shard.index) + "/" + std::to_string(shard.count));
+    const std::size_t total = j.at("total_runs").get<std::size_t>();
+    if (total != s.total_runs)
+      throw Error("holds a suite of " + std::to_string(total) + " runs, not " +
+                  std::to_string(s.total_runs));
+    const json inputs = j.value("inputs", json::object());
+    for (const auto& [input, hash] : s.inputs)
+      if (!inputs.contains(input) || inputs.at(input).get<std::string>() != hash)
+        throw Error("holds a run made with another version of the " + input +
+                    " (it changed since)");
+    for (const auto& [input, hash] : inputs.items())
+      if (std::none_of(s.inputs.begin(), s.inputs.end(),
+                       [&](const auto& i) { return i.first == input; }))
+        throw Error("holds a run that read the " + input + ", which the suite no longer reads");
+    complete = j.value("complete", true);
+    runs = j.at("runs").get<long long>();
+    state.seconds = j.at("seconds").get<double>();
+    for (const auto& p : j.at("pictures")) {
+      const std::string file = p.get<std::string>();
+      if (!is_picture_name(file))
+        throw Error("lists the picture name " + quote_name(file) +
+                    ", which is not a plain plan_*.png file name");
+      pictures.push_back(file);
+    }
+  } catch (const json::exception& e) {
+    throw Error(what + ": bench.json: missing or malformed field (" + e.what() + ")");
+  } catch (const Error& e) {
+    throw Error(what + " " + e.what());
   }
-  std::sort(pictures.begin(), pictures.end());  // as a merge lists them
-  write_all(dir, s, r.rows, pictures, shard, threads, r.seconds);
+  if (complete) {
+    state.kind = ResumeState::Kind::kComplete;
+    return state;
+  }
+  const std::string csv_path = (fs::path(dir) / kPartialRunsFile).string();
+  state.rows = parse_runs_csv(io::read_file(csv_path, "partial runs file"), csv_path);
+  if (static_cast<long long>(state.rows.size()) != runs)
+    throw Error(what + ": " + std::string(kPartialRunsFile) + " holds " +
+                std::to_string(state.rows.size()) + " runs, its bench.json says " +
+                std::to_string(runs));
+  for (const std::string& file : pictures)
+    state.pictures.push_back(
+        {file, io::read_file((fs::path(dir) / file).string(), "bench picture")});
+  state.kind = ResumeState::Kind::kPartial;
+  return state;
 }
 
 void merge_outputs(const std::vector<std::string>& dirs, const std::string& out_dir) {
@@ -661,27 +949,26 @@ void merge_outputs(const std::vector<std::string>& dirs, const std::string& out_
   int threads = 0;
   double seconds = 0.0;
   std::string first;
+  json first_inputs;
   for (const std::string& dir : dirs) {
     const std::string info_path = (fs::path(dir) / "bench.json").string();
-    json j;
-    try {
-      j = json::parse(io::read_file(info_path, "bench output"));
-    } catch (const json::exception& e) {
-      throw Error("bench merge: '" + info_path + "' is not valid JSON (" + e.what() + ")");
-    } catch (const Error&) {
-      throw Error("bench merge: '" + dir + "' holds no bench.json (not a bench output folder)");
-    }
+    const json j = read_bench_json(dir, "bench merge");
     try {
       if (j.at("format") != "footfall.bench" || j.at("version") != 1)
         throw Error("not a footfall.bench v1 file");
+      if (!j.value("complete", true))
+        throw Error("is an interrupted run (" + std::to_string(j.at("runs").get<long long>()) +
+                    " runs done); finish it with footfall bench --resume first");
       const std::string text = j.at("suite_text").get<std::string>();
       const long long index = j.at("shard")[0].get<long long>();
       const long long n = j.at("shard")[1].get<long long>();
       if (n < 1 || n > 100000 || index < 1 || index > n)
         throw Error("declares shard " + std::to_string(index) + "/" + std::to_string(n) +
                     ", which needs 1 ≤ K ≤ N ≤ 100000");
+      const json inputs = j.value("inputs", json::object());
       if (first.empty()) {
         first = dir;
+        first_inputs = inputs;
         s.name = j.at("suite").get<std::string>();
         s.path = j.at("suite_file").get<std::string>();
         s.text = text;
@@ -700,9 +987,13 @@ void merge_outputs(const std::vector<std::string>& dirs, const std::string& out_
         s.body_path_planner = planners::body_path_planner_from_string(
             j.value("body_path_planner", std::string("rrt_connect")));
         s.total_runs = j.at("total_runs").get<std::size_t>();
+        for (const auto& [input, hash] : inputs.items())
+          s.inputs.emplace_back(input, hash.get<std::string>());
         count = n;
       } else if (text != s.text || j.at("suite").get<std::string>() != s.name) {
         throw Error("comes from another suite than '" + first + "'");
+      } else if (inputs != first_inputs) {
+        throw Error("was run with other inputs (weights or terrain files) than '" + first + "'");
       } else if (n != count) {
         throw Error("is shard " + std::to_string(index) + "/" + std::to_string(n) + ", but '" +
                     first + "' is one of " + std::to_string(count));
@@ -725,7 +1016,7 @@ void merge_outputs(const std::vector<std::string>& dirs, const std::string& out_
       const std::string m = e.what();
       throw Error(m.rfind("bench merge", 0) == 0 ? m : "bench merge: '" + dir + "' " + m);
     }
-    const std::string csv_path = (fs::path(dir) / "runs.csv").string();
+    const std::string csv_path = (fs::path(dir) / kRunsFile).string();
     auto part = parse_runs_csv(io::read_file(csv_path, "bench output"), csv_path);
     rows.insert(rows.end(), std::make_move_iterator(part.begin()),
                 std::make_move_iterator(part.end()));
@@ -742,17 +1033,18 @@ void merge_outputs(const std::vector<std::string>& dirs, const std::string& out_
   if (rows.size() != s.total_runs)
     throw Error("bench merge: " + std::to_string(rows.size()) + " runs, the suite has " +
                 std::to_string(s.total_runs));
-  make_output_folder(out_dir);
-  std::vector<std::string> files;
   std::map<std::string, std::string> by_file;  // sorted by name, as write_outputs lists them
   for (const auto& [dir, file] : pictures) by_file[file] = dir;
-  for (const auto& [file, dir] : by_file) {
-    io::write_file_atomic((fs::path(out_dir) / file).string(),
-                          io::read_file((fs::path(dir) / file).string(), "bench picture"));
-    files.push_back(file);
-  }
-  // The pictures in run order, as an unsharded run lists them.
-  write_all(out_dir, s, rows, files, Shard{1, 1}, threads, seconds);
+  // Into a temporary folder first: a picture that cannot be read leaves nothing.
+  write_folder_atomic(out_dir, [&](const std::string& tmp) {
+    std::vector<std::string> files;
+    for (const auto& [file, dir] : by_file) {
+      io::write_file_atomic((fs::path(tmp) / file).string(),
+                            io::read_file((fs::path(dir) / file).string(), "bench picture"));
+      files.push_back(file);
+    }
+    write_all(tmp, s, rows, files, Shard{1, 1}, threads, seconds);
+  });
 }
 
 }  // namespace footfall::bench

@@ -10,6 +10,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -668,11 +669,94 @@ std::vector<std::size_t> pictured_runs(const Suite& s) {
   return ids;
 }
 
+namespace {
+
+/// Where a resumed row differs from the run the suite gives its id, or "".
+std::string identity_mismatch(const RunRow& done, const RunRow& want) {
+  const auto differs = [](double a, double b, double tolerance) {
+    return std::isnan(a) != std::isnan(b) || (!std::isnan(a) && std::abs(a - b) > tolerance);
+  };
+  const auto field = [](const std::string& name, const std::string& got, const std::string& is) {
+    return name + " '" + got + "' where the suite has '" + is + "'";
+  };
+  if (done.suite != want.suite) return field("suite", done.suite, want.suite);
+  if (done.terrain != want.terrain) return field("terrain", done.terrain, want.terrain);
+  if (done.kind != want.kind) return field("kind", done.kind, want.kind);
+  if (done.robot != want.robot) return field("robot", done.robot, want.robot);
+  if (done.feasible != want.feasible)
+    return field("feasible", done.feasible ? "1" : "0", want.feasible ? "1" : "0");
+  if (done.pair != want.pair)
+    return field("pair", std::to_string(done.pair), std::to_string(want.pair));
+  if (done.scorer != want.scorer) return field("scorer", done.scorer, want.scorer);
+  if (done.com_rule != want.com_rule)
+    return field("com_rule", std::string(to_string(done.com_rule)),
+                 std::string(to_string(want.com_rule)));
+  if (done.seed != want.seed)
+    return field("seed", std::to_string(done.seed), std::to_string(want.seed));
+  if (done.search != want.search)
+    return field("search", std::string(planners::to_string(done.search)),
+                 std::string(planners::to_string(want.search)));
+  // runs.csv keeps 2 decimals of the difficulty and 4 of the poses.
+  if (differs(done.difficulty, want.difficulty, 0.006)) return "another difficulty";
+  for (int k = 0; k < 3; ++k)
+    if (differs(done.start_goal.start[k], want.start_goal.start[k], 1e-4))
+      return "another start pose";
+  for (int k = 0; k < 2; ++k)
+    if (differs(done.start_goal.goal[k], want.start_goal.goal[k], 1e-4)) return "another goal";
+  return "";
+}
+
+std::string picture_file(const Suite& s, const Run& r) {
+  return "plan_" + s.terrains[r.terrain].kind + "_" + s.scorers[r.scorer].label + ".png";
+}
+
+}  // namespace
+
+void check_done_rows(const Suite& s, const Shard& shard, const std::vector<RunRow>& rows) {
+  if (rows.empty()) return;
+  const std::vector<Run> all = expand(s);
+  std::set<std::size_t> seen;
+  for (const RunRow& row : rows) {
+    const std::string run = "run " + std::to_string(row.run_id);
+    if (row.run_id >= all.size())
+      throw Error(run + " is not in suite '" + s.name + "' (" + std::to_string(all.size()) +
+                  " runs)");
+    if (!shard.contains(row.run_id))
+      throw Error(run + " is not in shard " + std::to_string(shard.index) + "/" +
+                  std::to_string(shard.count));
+    const std::string why = identity_mismatch(row, row_of(s, all[row.run_id], {}));
+    if (!why.empty()) throw Error(run + " is not the suite's run of that id: " + why);
+    if (!seen.insert(row.run_id).second) throw Error(run + " is there twice");
+  }
+}
+
 BenchResult run_suite(const Suite& s, const BenchOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<Run> all = expand(s);
+  const std::vector<std::size_t> pictured = pictured_runs(s);
+  const auto is_pictured = [&](std::size_t id) {
+    return o.pictures && std::binary_search(pictured.begin(), pictured.end(), id);
+  };
+  const auto stopped = [&] { return o.stop && o.stop(); };
+
+  // Runs already done (a resumed run) are checked against the suite and kept;
+  // a pictured one without its picture is planned again.
+  check_done_rows(s, o.shard, o.done);
+  std::map<std::size_t, const RunRow*> done;
+  std::map<std::string, const Picture*> done_pictures;
+  for (const Picture& p : o.done_pictures) done_pictures[p.file] = &p;
+  for (const RunRow& row : o.done) done.emplace(row.run_id, &row);
   std::vector<Run> runs;
-  for (const Run& r : expand(s))
-    if (o.shard.contains(r.id)) runs.push_back(r);
+  std::size_t kept = 0;
+  for (const Run& r : all) {
+    if (!o.shard.contains(r.id)) continue;
+    const auto d = done.find(r.id);
+    if (d != done.end() && (!is_pictured(r.id) || done_pictures.contains(picture_file(s, r)))) {
+      ++kept;
+      continue;
+    }
+    runs.push_back(r);
+  }
 
   // One scorer per spec; the hand-tuned one depends on the robot, so it is
   // built per terrain below.
@@ -686,7 +770,7 @@ BenchResult run_suite(const Suite& s, const BenchOptions& o) {
                                                             : nullptr,
                                                         RobotModel{}));
 
-  // Terrains this shard needs, read and sampled once, in parallel.
+  // Terrains this shard still needs, read and sampled once, in parallel.
   std::vector<char> needed(s.terrains.size(), 0);
   for (const Run& r : runs) needed[r.terrain] = 1;
   std::vector<std::size_t> to_load;
@@ -696,6 +780,7 @@ BenchResult run_suite(const Suite& s, const BenchOptions& o) {
   std::vector<RobotModel> robots(s.terrains.size());
   std::vector<std::shared_ptr<const Scorer>> hand(s.terrains.size());
   parallel_for(to_load.size(), o.threads, [&](std::size_t i) {
+    if (stopped()) return;
     const std::size_t t = to_load[i];
     robots[t] = robot_preset(s.terrains[t].robot);
     hand[t] = make_scorer("hand", nullptr, robots[t]);
@@ -706,47 +791,66 @@ BenchResult run_suite(const Suite& s, const BenchOptions& o) {
     }
   });
 
-  const std::vector<std::size_t> pictured = pictured_runs(s);
-  BenchResult result;
-  result.rows.resize(runs.size());
+  std::vector<RunRow> rows(runs.size());
+  std::vector<char> ran(runs.size(), 0);
   std::vector<std::string> pngs(runs.size());
   const planners::FootstepPlanner planner;
-  parallel_for(
-      runs.size(), o.threads,
-      [&](std::size_t i) {
-        const Run& r = runs[i];
-        const TerrainCase& t = s.terrains[r.terrain];
-        planners::PlanRequest q;
-        q.map = maps[r.terrain];
-        q.start = t.pairs[r.pair].start;
-        q.goal = t.pairs[r.pair].goal;
-        q.goal_tolerance_m = s.goal_tolerance_m;
-        q.robot = robots[r.terrain];
-        q.scorer = scorers[r.scorer] ? scorers[r.scorer] : hand[r.terrain];
-        q.com_rule = s.com_rules[r.com];
-        q.grid = s.grid;
-        q.max_steps = s.max_steps;
-        q.max_time_s = s.max_time_s;
-        q.max_steps_without_progress = s.max_steps_without_progress;
-        q.lookahead_steps = s.lookahead_steps;
-        q.search = s.scorers[r.scorer].search.value_or(s.search);
-        q.body_path.planner = s.body_path_planner;
-        q.seed = s.seeds[r.seed];
-        const planners::PlanResult p = planner.plan(q);
-        result.rows[i] = row_of(s, r, p);
-        if (o.pictures && std::binary_search(pictured.begin(), pictured.end(), r.id)) {
-          io::Image img = planners::draw_plan(*q.map, p, 900);
-          img.fill_rect(0, 0, img.width(), 13, {255, 255, 255});
-          img.text(3, 3, picture_title(result.rows[i]), {0, 0, 0});
-          pngs[i] = img.png_bytes();
-        }
-      },
-      o.progress);
+  // Progress counts the runs done, not those skipped after a stop.
+  const int total = static_cast<int>(kept + runs.size());
+  int finished = static_cast<int>(kept);
+  std::mutex progress_mutex;
+  parallel_for(runs.size(), o.threads, [&](std::size_t i) {
+    const Run& r = runs[i];
+    if (!maps[r.terrain] || stopped()) return;  // stopped: no new run starts
+    const TerrainCase& t = s.terrains[r.terrain];
+    planners::PlanRequest q;
+    q.map = maps[r.terrain];
+    q.start = t.pairs[r.pair].start;
+    q.goal = t.pairs[r.pair].goal;
+    q.goal_tolerance_m = s.goal_tolerance_m;
+    q.robot = robots[r.terrain];
+    q.scorer = scorers[r.scorer] ? scorers[r.scorer] : hand[r.terrain];
+    q.com_rule = s.com_rules[r.com];
+    q.grid = s.grid;
+    q.max_steps = s.max_steps;
+    q.max_time_s = s.max_time_s;
+    q.max_steps_without_progress = s.max_steps_without_progress;
+    q.lookahead_steps = s.lookahead_steps;
+    q.search = s.scorers[r.scorer].search.value_or(s.search);
+    q.body_path.planner = s.body_path_planner;
+    q.seed = s.seeds[r.seed];
+    const planners::PlanResult p = planner.plan(q);
+    rows[i] = row_of(s, r, p);
+    if (is_pictured(r.id)) {
+      io::Image img = planners::draw_plan(*q.map, p, 900);
+      img.fill_rect(0, 0, img.width(), 13, {255, 255, 255});
+      img.text(3, 3, picture_title(rows[i]), {0, 0, 0});
+      pngs[i] = img.png_bytes();
+    }
+    ran[i] = 1;
+    const std::scoped_lock lock(progress_mutex);
+    ++finished;
+    if (o.progress) o.progress(finished, total);
+  });
+
+  // The rows in run-id order: those kept from `done` and those run now.
+  BenchResult result;
+  std::map<std::size_t, RunRow> by_id;
   for (std::size_t i = 0; i < runs.size(); ++i)
-    if (!pngs[i].empty())
-      result.pictures.push_back({"plan_" + s.terrains[runs[i].terrain].kind + "_" +
-                                     s.scorers[runs[i].scorer].label + ".png",
-                                 std::move(pngs[i])});
+    if (ran[i]) by_id[runs[i].id] = std::move(rows[i]);
+  for (const auto& [id, row] : done) by_id.try_emplace(id, *row);
+  result.complete = std::all_of(ran.begin(), ran.end(), [](char c) { return c != 0; });
+  for (auto& [id, row] : by_id) result.rows.push_back(std::move(row));
+  std::map<std::size_t, std::string> pictures_by_id;  // in run order
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    if (!pngs[i].empty()) pictures_by_id[runs[i].id] = std::move(pngs[i]);
+  for (std::size_t id : pictured)
+    if (o.pictures && o.shard.contains(id) && !pictures_by_id.contains(id) && done.contains(id)) {
+      const auto p = done_pictures.find(picture_file(s, all[id]));
+      if (p != done_pictures.end()) pictures_by_id[id] = p->second->png;
+    }
+  for (auto& [id, png] : pictures_by_id)
+    result.pictures.push_back({picture_file(s, all[id]), std::move(png)});
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

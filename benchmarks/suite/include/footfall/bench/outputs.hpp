@@ -7,8 +7,10 @@
 ///   ompl.log    OMPL's benchmark log format, one "planner" per scorer
 ///   bench.json  what ran: suite, shard, scorers, counts (for merging)
 ///   *.png       plans over terrain, success and margin plots
-/// Every file is written to a temporary name and renamed.
+/// The folder is written as a whole: into a temporary sibling folder, which
+/// then takes the folder's place (write_folder_atomic).
 
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -34,6 +36,13 @@ struct SuiteInfo {
   int lookahead_steps{0};
   planners::BodyPathPlanner body_path_planner{planners::BodyPathPlanner::kRrtConnect};
   std::size_t total_runs{0};
+  /// What decides the rows besides the suite's text: (input, FNV-1a 64 hash
+  /// of its bytes) for the suite text, each learned scorer's weights file
+  /// ("weights file of scorer '<label>'") and each terrain read from a file
+  /// ("file of terrain '<name>'").
+  /// A resumed run must find the same.
+  std::vector<std::pair<std::string, std::string>> inputs;
+  /// @throws Error naming a weights or terrain file that cannot be read.
   static SuiteInfo of(const Suite& suite);
 };
 
@@ -60,25 +69,80 @@ std::string margin_plot_png(const SuiteInfo& suite, const std::vector<RunRow>& r
 
 /// Checks, before any run, that `dir` can be a bench output folder: not a
 /// file, not `/` or a system folder (/bin, /boot, /dev, /etc, /lib*, /proc,
-/// /sbin, /sys, /usr; anything under /proc or /sys), and writable (or
-/// creatable in a writable folder). @throws Error naming `what` and `dir`.
+/// /sbin, /sys, /usr; anything under /proc or /sys), missing, empty or a
+/// footfall output folder (is_output_folder), and in a writable folder (the
+/// folder is replaced as a whole, so its parent must take a new entry).
+/// @throws Error naming `what` and `dir`.
 void check_output_folder(const std::string& dir, std::string_view what);
+
+/// Whether `dir` holds a bench.json of format "footfall.bench".
+bool is_output_folder(const std::string& dir);
+
+/// Whether a file in an output folder is one footfall writes there (runs.csv,
+/// runs.partial.csv, summary.md, ompl.log, bench.json, success.png,
+/// margin.png, plan_*.png, and their temporary names): the rest is the
+/// user's, and is kept when the folder is replaced.
+bool is_output_file(std::string_view name);
+
+/// Writes a whole folder at once. `fill` writes every file into a fresh
+/// temporary sibling folder (`<dir>.tmp-XXXXXX`, same parent); that folder
+/// then takes `dir`'s place in one rename (an atomic exchange where the file
+/// system has one; otherwise the old folder is renamed aside first), and the
+/// old folder's footfall files are removed. A reader sees the old folder or
+/// the new one, never a mix. Entries of an old `dir` that are not footfall's
+/// (is_output_file) are moved into the new folder first. When `fill` throws,
+/// the temporary folder is removed and `dir` is untouched. A process killed
+/// midway leaves `dir` whole and, at most, a `<dir>.tmp-XXXXXX` beside it.
+/// `dir` must be missing, empty or a footfall output folder; a symlink to a
+/// folder stays a symlink (its target is replaced).
+/// @throws Error naming the folder.
+void write_folder_atomic(const std::string& dir,
+                         const std::function<void(const std::string& tmp_dir)>& fill);
 
 /// Whether `name` (read from a shard's bench.json) is a plain file name of a
 /// suite's own picture: `plan_*.png` of letters, digits, '_', '-' and '.',
 /// never a path (no '/', no "..").
 bool is_picture_name(std::string_view name);
 
-/// Writes every output of a (possibly sharded) run into `dir`, creating it.
+/// Writes every output of a (possibly sharded) run into `dir`, creating it
+/// or replacing it as a whole (write_folder_atomic).
 /// @throws Error naming the file that could not be written.
 void write_outputs(const std::string& dir, const SuiteInfo& suite, const BenchResult& result,
                    const Shard& shard, int threads);
 
+/// Writes the runs an interrupted run finished (result.complete false) as a
+/// partial folder, replacing `dir` as a whole: runs.partial.csv (the rows in
+/// run-id order), the pictures drawn so far, and bench.json with
+/// "complete": false. No runs.csv or summary: nothing reads it as a result.
+void write_partial_outputs(const std::string& dir, const SuiteInfo& suite,
+                           const BenchResult& result, const Shard& shard, int threads);
+
+/// What `footfall bench --resume` finds in its output folder.
+struct ResumeState {
+  enum class Kind {
+    kNothing,   ///< missing or empty: run from the start
+    kPartial,   ///< an interrupted run of this suite and shard
+    kComplete,  ///< a finished run of this suite and shard: nothing to do
+  };
+  Kind kind{Kind::kNothing};
+  std::vector<RunRow> rows;  ///< kPartial: the runs done
+  std::vector<Picture> pictures;
+  double seconds{0.0};  ///< the wall time spent so far
+};
+
+/// Reads `dir` to resume a run of `suite`'s `shard`. @throws Error naming the
+/// folder and what does not match: another suite (by name), the suite's text
+/// or an input's content (SuiteInfo::inputs, by name), another shard or run
+/// count, a runs.partial.csv that is malformed or disagrees with bench.json,
+/// or a folder that is not footfall's.
+ResumeState read_resume_state(const std::string& dir, const SuiteInfo& suite, const Shard& shard);
+
 /// Combines shard folders into `out_dir`: checks they come from one suite,
 /// that the shards are 1 … N once each, and that every run is there once,
-/// that every picture name is a plain picture name (is_picture_name) and
-/// that `out_dir` is not one of the shards. @throws Error naming the folder
-/// that does not fit.
+/// that every picture name is a plain picture name (is_picture_name), that
+/// no shard is a partial run and that `out_dir` is not one of the shards.
+/// `out_dir` is written as a whole (write_folder_atomic): a merge that fails
+/// leaves nothing behind. @throws Error naming the folder that does not fit.
 void merge_outputs(const std::vector<std::string>& dirs, const std::string& out_dir);
 
 }  // namespace footfall::bench

@@ -132,30 +132,55 @@ struct Shard {
 /// "K/N" with 1 ≤ K ≤ N. @throws Error naming the text.
 Shard parse_shard(const std::string& text);
 
-struct BenchOptions {
-  int threads{1};
-  Shard shard{};
-  bool pictures{true};
-  /// Called after each run (serialised): runs done, runs in this shard.
-  std::function<void(int, int)> progress{};
-};
-
 /// A plan drawn over its terrain (one per terrain kind and compared scorer).
 struct Picture {
   std::string file;  ///< e.g. plan_stairs_up_learned.png
   std::string png;   ///< the PNG's bytes
 };
 
+struct BenchOptions {
+  int threads{1};
+  Shard shard{};
+  bool pictures{true};
+  /// Called after each run (serialised): runs done (those in `done`
+  /// included), runs in this shard.
+  std::function<void(int, int)> progress{};
+  /// Polled before each terrain is read and before each run starts, from the
+  /// worker threads. Once it returns true no new run starts; the runs in
+  /// flight finish (each bounded by the suite's max_time_s, milliseconds in
+  /// the shipped suites) and run_suite returns the runs done so far, with
+  /// BenchResult::complete false.
+  std::function<bool()> stop{};
+  /// Runs already done, from an interrupted run being resumed: taken as they
+  /// are, not planned again. Each must be a run of this shard with the
+  /// identity (terrain, kind, robot, pair, start and goal, scorer, COM rule,
+  /// seed, search) the suite gives that run id.
+  std::vector<RunRow> done{};
+  /// The pictures drawn before the interrupt; a pictured run in `done`
+  /// whose picture is not here is planned again (its row comes out the same).
+  std::vector<Picture> done_pictures{};
+};
+
 struct BenchResult {
   std::vector<RunRow> rows;  ///< in run-id order
   std::vector<Picture> pictures;
-  double seconds{0.0};
+  double seconds{0.0};  ///< this call's wall time
+  /// False when `stop` ended the run early: `rows` then holds the runs done.
+  bool complete{true};
 };
 
 /// Runs the suite's runs in `options.shard`. Terrains are read (or
 /// generated) and sampled once. Planning failures are rows, not throws.
-/// @throws Error for a terrain or weights file that cannot be read.
+/// @throws Error for a terrain or weights file that cannot be read, or a
+/// row of `options.done` that is not the suite's run of its id (naming the
+/// run and the field).
 BenchResult run_suite(const Suite& suite, const BenchOptions& options = {});
+
+/// Checks rows of an interrupted run before resuming it: each is a run of
+/// `shard`, once, with the identity (terrain, kind, robot, pair, start and
+/// goal, scorer, COM rule, seed, search) the suite gives its id.
+/// @throws Error naming the run and the field that differs.
+void check_done_rows(const Suite& suite, const Shard& shard, const std::vector<RunRow>& rows);
 
 /// Which run each picture shows: for every kind, the first pair of the
 /// hardest terrain of that kind, with each compared scorer (every scorer
