@@ -1,6 +1,9 @@
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
 
+#include <atomic>
+#include <chrono>
+#include <future>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -148,17 +151,40 @@ void define_bench(py::module_& m) {
               failed = e.what();
             }
           };
-        {
-          py::gil_scoped_release release;
-          out.result = bench::run_suite(suite, o);
+        // The runs go on a thread of their own, so that this thread, which
+        // holds the GIL between waits, sees Ctrl-C: Python's signal handlers
+        // run only in the main thread, and only when it checks for them.
+        std::atomic<bool> stop{false};
+        o.stop = [&stop] { return stop.load(); };
+        auto runner = std::async(std::launch::async, [&] { return bench::run_suite(suite, o); });
+        for (;;) {
+          {
+            py::gil_scoped_release release;
+            if (runner.wait_for(std::chrono::milliseconds(50)) == std::future_status::ready) break;
+          }
+          if (PyErr_CheckSignals() != 0) {  // KeyboardInterrupt, or a handler's exception
+            stop = true;
+            {
+              py::gil_scoped_release release;
+              runner.wait();  // the runs in flight finish; no new one starts
+            }
+            try {
+              runner.get();
+            } catch (...) {  // the interrupt is what the caller hears of
+            }
+            throw py::error_already_set();
+          }
         }
+        out.result = runner.get();
         if (failed) throw std::runtime_error("progress callback raised: " + *failed);
         return out;
       },
       py::arg("suite"), py::arg("threads") = 1, py::arg("shard") = "1/1",
       py::arg("pictures") = true, py::arg("progress") = nullptr,
       "Runs the suite's runs of one shard ('K/N') on `threads` threads, the GIL released. "
-      "progress(done, total) is called after each run.");
+      "progress(done, total) is called after each run. Ctrl-C (or another signal whose "
+      "handler raises) stops it within a second: no new run starts, the runs in flight "
+      "finish, and the exception (KeyboardInterrupt) is raised.");
 
   m.def(
       "merge_bench",
