@@ -57,6 +57,12 @@ set_target_properties(footfall_terrain PROPERTIES EXPORT_NAME terrain)
 set_target_properties(footfall_planners PROPERTIES EXPORT_NAME planners)
 set_target_properties(footfall_bench PROPERTIES EXPORT_NAME bench)
 set_target_properties(footfall_all PROPERTIES EXPORT_NAME footfall)
+# Installed libraries find each other beside themselves ($ORIGIN), and their
+# non-system dependencies (an OMPL under /opt, say) where they were linked, so
+# a program in any prefix that links only footfall::planners starts without
+# LD_LIBRARY_PATH. The tool and the Python module set their own RUNPATH.
+set_target_properties(footfall_core footfall_terrain footfall_planners footfall_bench
+                      PROPERTIES INSTALL_RPATH "$ORIGIN" INSTALL_RPATH_USE_LINK_PATH ON)
 
 set(FOOTFALL_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/footfall)
 install(TARGETS footfall_core footfall_terrain footfall_planners footfall_bench footfall_all
