@@ -31,6 +31,12 @@ target_compile_options(footfall_warnings INTERFACE -Wall -Wextra -Wpedantic
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
+# The folders of the installed public headers: the umbrella header and each
+# component's include/. Internal helpers live in lib/internal/ instead.
+set(FOOTFALL_PUBLIC_INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/lib/include
+    ${PROJECT_SOURCE_DIR}/terrain/include ${PROJECT_SOURCE_DIR}/planners/include
+    ${PROJECT_SOURCE_DIR}/benchmarks/suite/include)
+
 add_subdirectory(lib)
 add_subdirectory(terrain)
 add_subdirectory(planners)
@@ -50,6 +56,8 @@ endif()
 include(CMakePackageConfigHelpers)
 add_library(footfall_all INTERFACE)
 add_library(footfall::footfall ALIAS footfall_all)
+target_include_directories(footfall_all INTERFACE  # the umbrella header footfall/footfall.hpp
+                           $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(footfall_all INTERFACE footfall_core footfall_terrain footfall_planners
                       footfall_bench)
 set_target_properties(footfall_core PROPERTIES EXPORT_NAME core)
@@ -74,9 +82,8 @@ install(TARGETS footfall_core footfall_terrain footfall_planners footfall_bench 
 if(FOOTFALL_BUILD_CLI)
   install(TARGETS footfall RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
-foreach(component lib terrain planners benchmarks/suite)
-  install(DIRECTORY ${PROJECT_SOURCE_DIR}/${component}/include/footfall
-          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+foreach(dir ${FOOTFALL_PUBLIC_INCLUDE_DIRS})
+  install(DIRECTORY ${dir}/footfall DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
 install(EXPORT footfallTargets NAMESPACE footfall:: FILE footfallTargets.cmake
         DESTINATION ${FOOTFALL_CMAKE_DIR})

@@ -41,8 +41,13 @@ add_library(footfall_core SHARED
 add_library(footfall::core ALIAS footfall_core)
 set_target_properties(footfall_core PROPERTIES OUTPUT_NAME footfall_core
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+# include/ is the public API and is installed. internal/ holds helpers that
+# footfall's own targets share (atomic files, name tables, parallel_for): it
+# is seen inside this build only, never installed, and no public header may
+# include from it.
 target_include_directories(footfall_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/internal>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(footfall_core
   PUBLIC Eigen3::Eigen

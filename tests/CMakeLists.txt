@@ -72,6 +72,7 @@ add_test(NAME cli_tests
 set_tests_properties(cli_tests PROPERTIES COST 1000
   ENVIRONMENT "FOOTFALL_CLI=$<TARGET_FILE:footfall>;FOOTFALL_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
 add_subdirectory(readme)
+add_subdirectory(headers)
 
 # The Python module from the build tree (not in the sanitizer presets: an
 # instrumented module cannot load into an uninstrumented interpreter).
@@ -89,6 +90,7 @@ endif()
 add_test(NAME consumer_package
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DINTERNAL_DIR=${PROJECT_SOURCE_DIR}/lib/internal
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
                  "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
                  -DLIBDIR=${CMAKE_INSTALL_LIBDIR}

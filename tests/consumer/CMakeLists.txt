@@ -12,7 +12,7 @@ add_executable(consumer_planners planners_only.cpp)
 target_link_libraries(consumer_planners PRIVATE footfall::planners)
 target_compile_options(consumer_planners PRIVATE ${warnings})
 
-# Everything: terrain, learning and planning.
+# Everything, through the umbrella header footfall/footfall.hpp.
 add_executable(consumer_all main.cpp)
 target_link_libraries(consumer_all PRIVATE footfall::footfall)
 target_compile_options(consumer_all PRIVATE ${warnings})

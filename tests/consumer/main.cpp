@@ -1,14 +1,12 @@
-// Links the installed footfall package and plans: generates stairs, samples
-// them into footholds, learns briefly on them, then plans to a goal with the
-// hand-tuned scorer. Exit 0 when the plan succeeds.
+// Links the whole installed package through the umbrella header: generates
+// stairs, samples them into footholds, learns briefly on them, then plans to
+// a goal with the hand-tuned scorer. Prints one line and exits 0 when the
+// plan succeeds.
 #include <cstdio>
 #include <memory>
+#include <string>
 
-#include "footfall/learning/trainer.hpp"
-#include "footfall/planners/footstep_planner.hpp"
-#include "footfall/planners/ompl_info.hpp"
-#include "footfall/terrain/generators.hpp"
-#include "footfall/terrain/terrain.hpp"
+#include "footfall/footfall.hpp"
 
 int main() {
   using namespace footfall;
@@ -27,9 +25,9 @@ int main() {
   request.start = {0.5, 0.0, 0.0};
   request.goal = {5.5, 0.0};
   const planners::PlanResult plan = planners::FootstepPlanner().plan(request);
-  std::printf("%s; %zu training episodes; plan: %s, %d steps (%s)\n",
-              planners::ompl_version().c_str(), trained.episode_steps.size(),
+  std::printf("footfall %s, %s; %zu training episodes; plan: %s, %d steps (%s)\n",
+              version().c_str(), planners::ompl_version().c_str(), trained.episode_steps.size(),
               std::string(planners::to_string(plan.status)).c_str(), plan.steps,
               plan.message.c_str());
-  return plan.status == planners::PlanStatus::kSuccess ? 0 : 1;
+  return plan.ok() ? 0 : 1;
 }

@@ -8,12 +8,23 @@ execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefi
 if(rc)
   message(FATAL_ERROR "cmake --install failed: ${rc}")
 endif()
-foreach(f include/footfall/model/foothold_map.hpp include/footfall/terrain/terrain.hpp
-          lib/cmake/footfall/footfallConfig.cmake
+foreach(f include/footfall/footfall.hpp include/footfall/model/foothold_map.hpp
+          include/footfall/terrain/terrain.hpp lib/cmake/footfall/footfallConfig.cmake
           lib/cmake/footfall/footfallConfigVersion.cmake share/footfall/terrains/manifest.json
           bin/footfall)
   if(NOT EXISTS ${prefix}/${f})
     message(FATAL_ERROR "the install is missing ${f}")
+  endif()
+endforeach()
+
+# footfall's internal headers (lib/internal/) are not installed as API.
+file(GLOB_RECURSE internal RELATIVE ${INTERNAL_DIR} ${INTERNAL_DIR}/*.hpp)
+if(NOT internal)
+  message(FATAL_ERROR "no internal headers under ${INTERNAL_DIR}")
+endif()
+foreach(header ${internal})
+  if(EXISTS ${prefix}/include/${header})
+    message(FATAL_ERROR "the internal header ${header} is installed")
   endif()
 endforeach()
 
@@ -63,7 +74,7 @@ function(run_clean program pattern)
 endfunction()
 run_clean(${WORK_DIR}/build/consumer_planners
           "^plan: success, [1-9][0-9]* steps, last foot at z = 0\\.04 m")
-run_clean(${WORK_DIR}/build/consumer_all "^OMPL [0-9.]+;.*plan: success")
+run_clean(${WORK_DIR}/build/consumer_all "^footfall [0-9.]+, OMPL [0-9.]+;.*plan: success")
 run_clean(${prefix}/bin/footfall "^footfall [0-9.]+ \\(" --version)
 
 # The installed Python module, imported from the prefix alone.
