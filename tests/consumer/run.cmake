@@ -11,7 +11,7 @@ endif()
 foreach(f include/footfall/footfall.hpp include/footfall/model/foothold_map.hpp
           include/footfall/terrain/terrain.hpp lib/cmake/footfall/footfallConfig.cmake
           lib/cmake/footfall/footfallConfigVersion.cmake share/footfall/terrains/manifest.json
-          bin/footfall)
+          share/doc/footfall/LICENSE bin/footfall)
   if(NOT EXISTS ${prefix}/${f})
     message(FATAL_ERROR "the install is missing ${f}")
   endif()
