@@ -41,6 +41,7 @@ add_executable(footfall_terrain_tests
   terrain/manifest_test.cpp
   terrain/real_map_footholds_test.cpp
   terrain/limits_test.cpp
+  terrain/quiet_library_test.cpp
 )
 target_link_libraries(footfall_terrain_tests PRIVATE footfall::terrain footfall_test_support
                       nlohmann_json::nlohmann_json

@@ -62,14 +62,6 @@ int run(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // OctoMap writes progress chatter ("Reading binary octree type OcTree")
-  // to std::cerr and has no switch for it. The tool itself writes to stderr
-  // with stdio only, so the C++ streams are muted here (and fprintf chatter
-  // around octree I/O by QuietStderr); FOOTFALL_VERBOSE=1 keeps both.
-  if (std::getenv("FOOTFALL_VERBOSE") == nullptr) {
-    std::cerr.rdbuf(nullptr);
-    std::clog.rdbuf(nullptr);
-  }
   try {
     return run(argc, argv);
   } catch (const footfall::Error& e) {

@@ -5,7 +5,6 @@
 
 #include "footfall/error.hpp"
 #include "footfall/model/foothold_presets.hpp"
-#include "quiet_stderr.hpp"
 
 namespace footfall::cli {
 
@@ -68,7 +67,6 @@ terrain::SampleOptions sample_options(const Args& args, double default_cell_m,
 }
 
 terrain::Terrain load_terrain_file(const std::string& file) {
-  const QuietStderr quiet;
   return terrain::Terrain::load_any(file);
 }
 

@@ -14,7 +14,6 @@
 #include "footfall/terrain/heightmap.hpp"
 #include "footfall/terrain/terrain.hpp"
 #include "model_options.hpp"
-#include "quiet_stderr.hpp"
 
 namespace footfall::cli {
 
@@ -166,10 +165,7 @@ int gen(std::span<char* const> argv) {
   o.corridor_width_m = a.number("corridor-width", 0.0, 1000.0);
   const HeightGrid heights = terrain::generate_heights(o);
   const terrain::Terrain t = terrain::Terrain::from_heights(heights);
-  {
-    const QuietStderr quiet;
-    t.save(a.str("out"));
-  }
+  t.save(a.str("out"));
   std::printf("%s: %s at difficulty %.2f, seed %llu, %.1f x %.1f m at %.3f m\n",
               a.str("out").c_str(), std::string(to_string(o.kind)).c_str(), o.difficulty,
               static_cast<unsigned long long>(o.seed), o.length_m, o.width_m, o.cell_m);
@@ -220,10 +216,7 @@ int import(std::span<char* const> argv) {
     heights = terrain::read_heightmap(a.str("heightmap"), im);
   }
   const terrain::Terrain t = terrain::Terrain::from_heights(heights);
-  {
-    const QuietStderr quiet;
-    t.save(a.str("out"));
-  }
+  t.save(a.str("out"));
   std::printf("%s: %d x %d cells of %.3f m\n", a.str("out").c_str(), heights.geometry.nx,
               heights.geometry.ny, heights.geometry.cell_m);
   if (a.given("png")) write_picture(FootholdMap::from_heights(heights), a.str("png"));

@@ -1,16 +1,20 @@
 // The one translation unit that includes OctoMap.
 #include "footfall/terrain/terrain.hpp"
 
+#include <fcntl.h>
 #include <octomap/AbstractOcTree.h>
 #include <octomap/OcTree.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <sstream>
 #include <vector>
 
@@ -23,6 +27,66 @@ namespace footfall::terrain {
 namespace {
 
 constexpr double kBytesPerVoxel = 100.0;  // OcTreeNode plus its share of inner nodes, measured
+
+/// OctoMap reports progress and problems on stderr, with fprintf and
+/// std::cerr ("Reading binary octree type OcTree", " done.", "Tree size
+/// mismatch"), and has no switch for it. While an OctomapOutput is alive,
+/// file descriptor 2 points at a temporary file instead: what OctoMap writes
+/// is kept for footfall's error messages and never reaches the host's stderr.
+/// stderr belongs to the whole process, so one is alive at a time, around one
+/// OctoMap read or write (milliseconds); anything another thread writes to
+/// stderr meanwhile is caught too. With FOOTFALL_VERBOSE set it does nothing.
+class OctomapOutput {
+ public:
+  OctomapOutput() : lock_(mutex()) {
+    if (std::getenv("FOOTFALL_VERBOSE") != nullptr) return;
+    capture_ = std::tmpfile();
+    if (capture_ == nullptr) capture_ = std::fopen("/dev/null", "w");
+    if (capture_ == nullptr) return;
+    std::fflush(stderr);
+    saved_ = ::fcntl(2, F_DUPFD_CLOEXEC, 3);
+    if (saved_ >= 0 && ::dup2(::fileno(capture_), 2) < 0) {
+      ::close(saved_);
+      saved_ = -1;
+    }
+  }
+  ~OctomapOutput() {
+    if (saved_ >= 0) {
+      std::fflush(stderr);
+      ::dup2(saved_, 2);
+      ::close(saved_);
+    }
+    if (capture_ != nullptr) std::fclose(capture_);
+  }
+  OctomapOutput(const OctomapOutput&) = delete;
+  OctomapOutput& operator=(const OctomapOutput&) = delete;
+
+  /// " (OctoMap: <its ERROR and WARNING lines>)", or "" when it reported none.
+  std::string note() const {
+    if (saved_ < 0) return {};
+    std::fflush(stderr);
+    std::string text(kMaxMessageBytes, '\0');
+    const ssize_t n = ::pread(::fileno(capture_), text.data(), text.size(), 0);
+    text.resize(n > 0 ? static_cast<std::size_t>(n) : 0);
+    std::istringstream lines(text);
+    std::string problems;
+    for (std::string line; std::getline(lines, line);)
+      if (line.starts_with("ERROR") || line.starts_with("WARNING")) {
+        if (!problems.empty()) problems += "; ";
+        problems += line;
+      }
+    return problems.empty() ? std::string() : " (OctoMap: " + printable(problems) + ")";
+  }
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  std::scoped_lock<std::mutex> lock_;
+  std::FILE* capture_{nullptr};
+  int saved_{-1};
+};
 
 /// Checks a full (.ot) file's structure before OctoMap reads it. OctoMap's
 /// reader recurses once per child bit and does not check the stream: a
@@ -183,9 +247,11 @@ std::unique_ptr<octomap::OcTree> read_binary_tree(const std::string& path,
   std::istringstream in(bytes, std::ios::binary);
   // readBinary reports damage with `false` but may leave the tree half
   // filled: the tree is discarded then, never returned.
+  const OctomapOutput octomap;
   if (!tree->readBinary(in))
     throw Error("octree file " + quote_name(path) +
-                ": not a readable binary octree (.bt): bad header, truncated or damaged data");
+                ": not a readable binary octree (.bt): bad header, truncated or damaged data" +
+                octomap.note());
   return tree;
 }
 
@@ -194,8 +260,11 @@ std::unique_ptr<octomap::OcTree> read_full_tree(const std::string& path, const s
   header_resolution(path, read_header(path, bytes, "# Octomap OcTree file", pos, "octree (.ot)"));
   check_full_octree(path, bytes);
   std::istringstream in(bytes, std::ios::binary);
+  const OctomapOutput octomap;
   std::unique_ptr<octomap::AbstractOcTree> abstract(octomap::AbstractOcTree::read(in));
-  if (!abstract) throw Error("octree file " + quote_name(path) + ": not a readable octree (.ot)");
+  if (!abstract)
+    throw Error("octree file " + quote_name(path) + ": not a readable octree (.ot)" +
+                octomap.note());
   auto* occupancy = dynamic_cast<octomap::OcTree*>(abstract.get());
   if (occupancy == nullptr)
     throw Error("octree file " + quote_name(path) + ": holds a " +
@@ -339,16 +408,16 @@ Terrain Terrain::from_layers(const std::vector<HeightGrid>& layers, const BuildO
 }
 
 void Terrain::save(const std::string& path) const {
-  std::ostringstream out(std::ios::binary);
-  bool ok = false;
-  if (path.ends_with(".bt")) {
-    ok = impl_->tree->writeBinaryConst(out);
-  } else if (path.ends_with(".ot")) {
-    ok = impl_->tree->write(out);
-  } else {
+  const bool bt = path.ends_with(".bt");
+  if (!bt && !path.ends_with(".ot"))
     throw Error("terrain file '" + path + "': unknown extension (expected .bt or .ot)");
+  std::ostringstream out(std::ios::binary);
+  {
+    const OctomapOutput octomap;
+    if (!(bt ? impl_->tree->writeBinaryConst(out) : impl_->tree->write(out)))
+      throw Error("terrain file '" + path + "': the octree could not be serialised" +
+                  octomap.note());
   }
-  if (!ok) throw Error("terrain file '" + path + "': the octree could not be serialised");
   io::write_file_atomic(path, out.str());
 }
 
