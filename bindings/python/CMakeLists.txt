@@ -15,6 +15,7 @@ set(FOOTFALL_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/footfall)
 pybind11_add_module(footfall_python MODULE
   src/module.cpp
   src/errors.cpp
+  src/heights.cpp
   src/model.cpp
   src/terrain.cpp
   src/learning.cpp

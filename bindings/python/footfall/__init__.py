@@ -1,13 +1,13 @@
 """footfall: quadruped footstep planning on uneven terrain with a TD(0)-learned value.
 
 The C++ library, bound with pybind11. Frames and units follow REP-103: x
-forward, y left, z up, metres and radians, world frame ``map``.
+forward, y left, z up, metres and radians, world frame ``map``. Grid arrays
+are (ny, nx) with row 0 at minimum y and column 0 at minimum x, in and out.
 
     import footfall
     terrain = footfall.Terrain.generate("stairs_up", difficulty=0.3, seed=1)
-    fmap = terrain.sample()
-    request = footfall.PlanRequest()
-    request.map, request.start, request.goal = fmap, (0.5, 0.0, 0.0), (5.5, 0.0)
+    fmap = terrain.sample()   # or footfall.FootholdMap.from_heights(array, cell, origin=(x, y))
+    request = footfall.PlanRequest(map=fmap, start=(0.5, 0.0, 0.0), goal=(5.5, 0.0))
     result = footfall.FootstepPlanner().plan(request)
 """
 

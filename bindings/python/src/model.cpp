@@ -2,11 +2,14 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <memory>
 #include <sstream>
+#include <string>
 
 #include "bindings.hpp"
 #include "footfall/model/action_grid.hpp"
 #include "footfall/model/foothold_map.hpp"
+#include "footfall/model/foothold_presets.hpp"
 #include "footfall/model/robot_model.hpp"
 #include "footfall/model/stance.hpp"
 #include "footfall/stability/support_polygon.hpp"
@@ -102,7 +105,31 @@ void define_model(py::module_& m) {
       "(exact predicates; negative outside).");
 
   py::class_<FootholdMap, std::shared_ptr<FootholdMap>>(
-      m, "FootholdMap", "The dense 2.5-D grid of foothold candidates (immutable).")
+      m, "FootholdMap",
+      "The dense 2.5-D grid of foothold candidates (immutable). Its (ny, nx) arrays have row 0 "
+      "at minimum y.")
+      .def_static(
+          "from_heights",
+          [](const HeightGrid& heights, const std::string& robot) {
+            const FootholdOptions options = foothold_options(robot_preset(robot));
+            py::gil_scoped_release release;
+            return std::make_shared<FootholdMap>(FootholdMap::from_heights(heights, options));
+          },
+          py::arg("heights"), py::arg("robot") = "small",
+          "Footholds from a HeightGrid, with the thresholds of a robot preset.")
+      .def_static(
+          "from_heights",
+          [](const HeightArray& heights, double cell, const Eigen::Vector2d& origin,
+             const std::string& robot) {
+            const HeightGrid grid = height_grid(heights, cell, origin);
+            const FootholdOptions options = foothold_options(robot_preset(robot));
+            py::gil_scoped_release release;
+            return std::make_shared<FootholdMap>(FootholdMap::from_heights(grid, options));
+          },
+          py::arg("heights"), py::arg("cell"), py::arg("origin") = Eigen::Vector2d::Zero().eval(),
+          py::arg("robot") = "small",
+          "Footholds straight from an (ny, nx) array of heights [m] (row 0 at minimum y, NaN = no "
+          "support), `cell` metres a side, min corner `origin` (x, y); heights stay exact.")
       .def_property_readonly("origin", [](const FootholdMap& f) { return f.geometry().origin_W; })
       .def_property_readonly("cell", [](const FootholdMap& f) { return f.geometry().cell_m; })
       .def_property_readonly(

@@ -3,6 +3,7 @@
 #include <pybind11/stl.h>
 
 #include <memory>
+#include <string>
 
 #include "bindings.hpp"
 #include "footfall/learning/weights_io.hpp"
@@ -70,8 +71,33 @@ void define_planning(py::module_& m) {
     }
   }
 
-  py::class_<PyPlanRequest>(m, "PlanRequest", "A start pose, a goal and how to plan between them.")
-      .def(py::init<>())
+  py::class_<PyPlanRequest>(m, "PlanRequest",
+                            "A start pose, a goal and how to plan between them. Any field can "
+                            "be given by keyword: PlanRequest(map=m, start=(x, y, yaw), "
+                            "goal=(x, y)).")
+      .def(py::init([](const py::kwargs& fields) {
+             auto request = std::make_unique<PyPlanRequest>();
+             const py::object self = py::cast(request.get(), py::return_value_policy::reference);
+             const py::object type = py::type::of(self);
+             const py::object property = py::module_::import("builtins").attr("property");
+             for (const auto& [key, value] : fields) {
+               const std::string name = py::str(key);
+               if (!py::hasattr(type, name.c_str()) ||
+                   !py::isinstance(type.attr(name.c_str()), property)) {
+                 std::string known;
+                 for (const auto& [k, v] : py::cast<py::dict>(type.attr("__dict__")))
+                   if (py::isinstance(v, property)) {
+                     if (!known.empty()) known += ", ";
+                     known += py::str(k);
+                   }
+                 throw py::type_error("PlanRequest: unknown field '" + name + "' (expected " +
+                                      known + ")");
+               }
+               self.attr(name.c_str()) = value;
+             }
+             return request;
+           }),
+           "Every field at its default, or as given by keyword.")
       .def_readwrite("map", &PyPlanRequest::map)
       .def_readwrite("start", &PyPlanRequest::start, "(x, y, yaw) [m, m, rad]")
       .def_readwrite("goal", &PyPlanRequest::goal, "(x, y) [m]")
@@ -140,8 +166,29 @@ void define_planning(py::module_& m) {
                              })
       .def_readonly("margins", &PlanResult::margins)
       .def_readonly("scores", &PlanResult::scores)
-      .def_readonly("body_path", &PlanResult::body_path)
+      .def_property_readonly(
+          "body_path",
+          [](const PlanResult& r) {
+            Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor> p(
+                static_cast<Eigen::Index>(r.body_path.size()), 2);
+            for (std::size_t k = 0; k < r.body_path.size(); ++k)
+              p.row(static_cast<Eigen::Index>(k)) = r.body_path[k];
+            return p;
+          },
+          "(n, 2) reference path the body followed, (x, y) [m]")
       .def_property_readonly("seconds", [](const PlanResult& r) { return r.timings.total_s; })
+      .def_property_readonly(
+          "timings",
+          [](const PlanResult& r) {
+            py::dict d;
+            d["traversability"] = r.timings.traversability_s;
+            d["body_path"] = r.timings.body_path_s;
+            d["footsteps"] = r.timings.footsteps_s;
+            d["total"] = r.timings.total_s;
+            return d;
+          },
+          "Seconds per stage, keyed as in the plan JSON's `timings`: traversability, "
+          "body_path, footsteps, total.")
       .def("__repr__", [](const PlanResult& r) {
         return "PlanResult(" + std::string(planners::to_string(r.status)) + ", " +
                std::to_string(r.steps) + " steps)";

@@ -35,6 +35,23 @@ void define_terrain(py::module_& m) {
           },
           py::arg("path"), "Read a .bt or .ot file, or an IHMC height map (.json).")
       .def_static(
+          "from_heights",
+          [](const HeightGrid& heights) {
+            py::gil_scoped_release release;
+            return Terrain::from_heights(heights);
+          },
+          py::arg("heights"), "Voxelise a HeightGrid (heights round to the voxel).")
+      .def_static(
+          "from_heights",
+          [](const HeightArray& heights, double cell, const Eigen::Vector2d& origin) {
+            const HeightGrid grid = height_grid(heights, cell, origin);
+            py::gil_scoped_release release;
+            return Terrain::from_heights(grid);
+          },
+          py::arg("heights"), py::arg("cell"), py::arg("origin") = Eigen::Vector2d::Zero().eval(),
+          "Voxelise an (ny, nx) array of heights [m] (row 0 at minimum y, NaN = no support), "
+          "`cell` metres a side (the octree's resolution), min corner `origin` (x, y).")
+      .def_static(
           "generate",
           [](const std::string& kind, double difficulty, std::uint64_t seed, double length,
              double width, double cell) {
