@@ -1,11 +1,16 @@
-# footfall::planners — body-path prior over OMPL (private) and the footstep
-# planner API. OMPL exports no CMake target and its OMPL_LIBRARIES list names
-# Boost dev symlinks that Debian does not install; libompl.so already carries
-# its Boost libraries as DT_NEEDED, so only it is linked.
+# footfall::planners — body-path prior over OMPL (private), the footstep
+# planner API and the plan pictures (cairo, private). OMPL exports no CMake
+# target and its OMPL_LIBRARIES list names Boost dev symlinks that Debian does
+# not install; libompl.so already carries its Boost libraries as DT_NEEDED, so
+# only it is linked.
 find_package(ompl REQUIRED)
 list(GET OMPL_LIBRARIES 0 FOOTFALL_OMPL_CORE_LIBRARY)
 
 find_package(nlohmann_json 3 REQUIRED)
+
+# cairo draws the plan pictures (PNG and SVG), inside plan_drawing.cpp only.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 add_library(footfall_planners SHARED
   src/body_feasibility.cpp
@@ -41,4 +46,5 @@ target_include_directories(footfall_planners PUBLIC
 target_include_directories(footfall_planners SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(footfall_planners
   PUBLIC footfall::core
-  PRIVATE ${FOOTFALL_OMPL_CORE_LIBRARY} nlohmann_json::nlohmann_json footfall_warnings)
+  PRIVATE ${FOOTFALL_OMPL_CORE_LIBRARY} nlohmann_json::nlohmann_json PkgConfig::CAIRO
+          footfall_warnings)

@@ -8,8 +8,10 @@
 
 #include "commands.hpp"
 #include "footfall/error.hpp"
+#include "footfall/io/atomic_file.hpp"
 #include "footfall/learning/weights_io.hpp"
 #include "footfall/planners/footstep_planner.hpp"
+#include "footfall/planners/plan_drawing.hpp"
 #include "footfall/terrain/terrain.hpp"
 #include "model_options.hpp"
 #include "navigation.hpp"
@@ -53,7 +55,12 @@ Args plan_args() {
        "lookahead"},
       {"seed", "S", "seed of the body path and tie-breaks", "1"},
       {"out", "FILE", "write the plan here (JSON)", ""},
-      {"png", "FILE", "draw the plan over the terrain here (PNG)", ""},
+      {"png", "FILE",
+       "draw the plan over the terrain here (PNG): axes in metres, scale bar, height colour "
+       "bar, invalid cells by reason, body path, footsteps by leg, start, goal, legend, and a "
+       "title with the status and cause",
+       ""},
+      {"svg", "FILE", "the same picture as SVG (vector; may be given with --png)", ""},
   };
   for (auto& s : sample_option_specs()) specs.push_back(s);
   return Args("footfall plan --terrain F --start X,Y,YAW --goal X,Y [options] --out plan.json",
@@ -74,7 +81,7 @@ int plan_command(std::span<char* const> argv) {
     if (a.str("preset") != "scorers")
       throw Error("unknown preset '" + a.str("preset") + "' (expected scorers)");
     for (const char* o :
-         {"terrain", "start", "goal", "scorer", "out", "png", "robot", "com", "grid"})
+         {"terrain", "start", "goal", "scorer", "out", "png", "svg", "robot", "com", "grid"})
       if (a.given(o))
         throw Error(std::string("option '--") + o + "' does not apply to --preset scorers");
     CompareOptions c;
@@ -104,6 +111,8 @@ int plan_command(std::span<char* const> argv) {
   q.body_path.planner = planners::body_path_planner_from_string(a.str("body-planner"));
   q.search = planners::footstep_search_from_string(a.str("search"));
   q.seed = a.seed("seed");
+  for (const char* o : {"out", "png", "svg"})  // before planning, not after
+    if (a.given(o)) io::check_output_file(a.str(o), std::string("option '--") + o + "'");
   const std::string scorer = a.str("scorer");
   std::shared_ptr<const WeightsFile> weights;
   if (a.given("weights") || scorer == "learned")
@@ -120,7 +129,10 @@ int plan_command(std::span<char* const> argv) {
               plan.distance_to_goal_m, plan.path_length_m, plan.timings.total_s,
               plan.message.c_str());
   if (a.given("out")) planners::save_plan(a.str("out"), plan, q);
-  if (a.given("png")) planners::draw_plan(*map, plan).write_png(a.str("png"));
+  if (a.given("png"))
+    planners::write_plan_picture(a.str("png"), planners::PictureFormat::kPng, q, plan);
+  if (a.given("svg"))
+    planners::write_plan_picture(a.str("svg"), planners::PictureFormat::kSvg, q, plan);
   return 0;
 }
 

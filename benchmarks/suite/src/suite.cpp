@@ -631,12 +631,8 @@ RunRow row_of(const Suite& s, const Run& r, const planners::PlanResult& p) {
   return row;
 }
 
-std::string picture_title(const RunRow& r) {
-  char buf[200];
-  std::snprintf(buf, sizeof buf, "%s %s: %s, %d steps", r.terrain.c_str(), r.scorer.c_str(),
-                std::string(planners::to_string(r.status)).c_str(), r.steps);
-  return buf;
-}
+/// Which run a picture shows; the picture's title adds the status and cause.
+std::string picture_label(const RunRow& r) { return r.terrain + " " + r.scorer; }
 
 }  // namespace
 
@@ -735,10 +731,9 @@ BenchResult run_suite(const Suite& s, const BenchOptions& o) {
         const planners::PlanResult p = planner.plan(q);
         result.rows[i] = row_of(s, r, p);
         if (o.pictures && std::binary_search(pictured.begin(), pictured.end(), r.id)) {
-          io::Image img = planners::draw_plan(*q.map, p, 900);
-          img.fill_rect(0, 0, img.width(), 13, {255, 255, 255});
-          img.text(3, 3, picture_title(result.rows[i]), {0, 0, 0});
-          pngs[i] = img.png_bytes();
+          planners::PlanPictureOptions po;
+          po.label = picture_label(result.rows[i]);
+          pngs[i] = planners::draw_plan(q, p, planners::PictureFormat::kPng, po);
         }
       },
       o.progress);
