@@ -47,11 +47,14 @@ target_link_libraries(footfall_terrain_tests PRIVATE footfall::terrain footfall_
                       GTest::gtest_main footfall_warnings)
 gtest_discover_tests(footfall_terrain_tests DISCOVERY_TIMEOUT 60)
 
+# The picture test reads its PNGs back with cairo.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 add_executable(footfall_planners_tests planners/ompl_info_test.cpp planners/footstep_planner_test.cpp
                planners/body_feasibility_test.cpp planners/connectivity_test.cpp
-               planners/footstep_search_test.cpp)
+               planners/footstep_search_test.cpp planners/plan_drawing_test.cpp)
 target_link_libraries(footfall_planners_tests PRIVATE footfall::planners footfall::terrain
-                      footfall_test_support GTest::gtest_main
+                      footfall_test_support GTest::gtest_main PkgConfig::CAIRO
                       footfall_warnings)
 gtest_discover_tests(footfall_planners_tests DISCOVERY_TIMEOUT 60)
 

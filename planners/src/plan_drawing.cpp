@@ -189,8 +189,10 @@ struct Layout {
   std::string title, subtitle;
   GridGeometry g{};
 
-  double px(double x) const { return safe(mx + (x - g.origin_W.x()) * ppm); }
-  double py(double y) const { return safe(my + mh - (y - g.origin_W.y()) * ppm); }
+  PlanPictureFrame frame{};  // the same numbers, as the header gives them
+
+  double px(double x) const { return safe(frame.to_pixel({x, g.origin_W.y()}).x()); }
+  double py(double y) const { return safe(frame.to_pixel({g.origin_W.x(), y}).y()); }
 };
 
 bool finite2(double x, double y) { return std::isfinite(x) && std::isfinite(y); }
@@ -323,6 +325,14 @@ Layout make_layout(const Writer& w, const FootholdMap& map, const PlanRequest& q
     x += ew;
   }
   L.height = std::round(L.legend_top + L.legend_rows.size() * kLegendRow + kPad);
+  L.frame = {.width = static_cast<int>(L.width),
+             .height = static_cast<int>(L.height),
+             .map_left = L.mx,
+             .map_top = L.my,
+             .map_width = L.mw,
+             .map_height = L.mh,
+             .pixels_per_m = L.ppm,
+             .origin_W = L.g.origin_W};
   if (L.width > kMaxCanvasSide || L.height > kMaxCanvasSide)
     throw Error("plan picture: " + fixed(L.width, 0) + " x " + fixed(L.height, 0) +
                 " pixels is over the limit of " + std::to_string(kMaxCanvasSide) +
@@ -665,7 +675,25 @@ void add_svg_words(std::string& svg, const Layout& L, const std::vector<LegendEn
                           "</desc>");
 }
 
+/// The layout, measured on a scratch surface before anything is drawn.
+Layout measure(const PlanRequest& q, const PlanResult& plan, const PlanPictureOptions& o,
+               std::vector<LegendEntry>& legend) {
+  o.validate();
+  if (!q.map || q.map->empty()) throw Error("plan picture: the request has no map");
+  Surface scratch(cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1, 1));
+  check(cairo_surface_status(scratch.get()), "scratch surface");
+  Context cr(cairo_create(scratch.get()));
+  set_font_options(cr.get());
+  return make_layout(Writer(cr.get()), *q.map, q, plan, o, legend);
+}
+
 }  // namespace
+
+PlanPictureFrame plan_picture_frame(const PlanRequest& request, const PlanResult& plan,
+                                    const PlanPictureOptions& options) {
+  std::vector<LegendEntry> legend;
+  return measure(request, plan, options, legend).frame;
+}
 
 std::string_view to_string(PictureFormat format) { return kFormats.name(format); }
 
@@ -699,19 +727,9 @@ void PlanPictureOptions::validate() const {
 
 std::string draw_plan(const PlanRequest& q, const PlanResult& plan, PictureFormat format,
                       const PlanPictureOptions& o) {
-  o.validate();
-  if (!q.map || q.map->empty()) throw Error("plan picture: the request has no map");
-  const FootholdMap& map = *q.map;
-
-  // Measure on a scratch surface, then draw on the real one.
   std::vector<LegendEntry> legend;
-  Layout L;
-  {
-    Surface scratch(cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1, 1));
-    Context cr(cairo_create(scratch.get()));
-    set_font_options(cr.get());
-    L = make_layout(Writer(cr.get()), map, q, plan, o, legend);
-  }
+  const Layout L = measure(q, plan, o, legend);
+  const FootholdMap& map = *q.map;
 
   std::string svg;
   Surface surface(format == PictureFormat::kPng

@@ -56,6 +56,27 @@ struct PlanPictureOptions {
   void validate() const;
 };
 
+/// Where the map lies in a plan picture, to annotate or check one: pixels
+/// (SVG units) from the picture's top-left corner, x right, y down.
+struct PlanPictureFrame {
+  int width{0}, height{0};                 ///< the whole picture
+  double map_left{0.0}, map_top{0.0};      ///< the map's top-left corner
+  double map_width{0.0}, map_height{0.0};  ///< the map's size
+  double pixels_per_m{1.0};
+  Eigen::Vector2d origin_W{Eigen::Vector2d::Zero()};  ///< the map's min corner [m]
+
+  /// The picture point of the world point `p_W` (x, y [m]).
+  Eigen::Vector2d to_pixel(const Eigen::Vector2d& p_W) const {
+    return {map_left + (p_W.x() - origin_W.x()) * pixels_per_m,
+            map_top + map_height - (p_W.y() - origin_W.y()) * pixels_per_m};
+  }
+};
+/// The frame draw_plan(request, plan, format, options) draws in.
+/// @throws Error as draw_plan does.
+[[nodiscard]] PlanPictureFrame plan_picture_frame(const PlanRequest& request,
+                                                  const PlanResult& plan,
+                                                  const PlanPictureOptions& options = {});
+
 /// The picture of `plan` over `*request.map`, from `request.start` to
 /// `request.goal` (marked with its tolerance), as the bytes of a `format` file.
 /// @throws Error when the request has no map or the options are out of range.
