@@ -158,15 +158,47 @@ def test_threads_plan_concurrently_with_the_gil_released(flat):
 
 def test_plots_write_pictures(flat, tmp_path):
     fmap = flat.sample()
-    r = footfall.FootstepPlanner().plan(request(fmap, (1.0, 0.0, 0.0), (4.0, 1.0)))
+    q = request(fmap, (1.0, 0.0, 0.0), (4.0, 1.0))
+    r = footfall.FootstepPlanner().plan(q)
+    ax = footfall.plot.plot_plan(fmap, r, request=q)
+    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    for word in ("LF", "RH", "body path", "start", "goal (0.15 m tolerance)", "too steep",
+                 "near edge", "no support"):
+        assert word in labels, (word, labels)
+    assert ax.get_title().startswith("success, ") and ax.get_xlabel() == "x [m]"
     for name, ax in (("terrain", footfall.plot.plot_terrain(fmap)),
-                     ("plan", footfall.plot.plot_plan(fmap, r)),
+                     ("plan", ax),
                      ("bench", footfall.plot.plot_bench({"runs": [
                          {"scorer": "hand", "status": "success"},
                          {"scorer": "zero", "status": "fell"}]}))):
         path = tmp_path / f"{name}.png"
         footfall.plot.save(ax, str(path))
         assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_the_plan_picture_is_the_cli_one_and_its_colours_are_shared(flat, tmp_path):
+    fmap = flat.sample()
+    q = request(fmap, (1.0, 0.0, 0.0), (4.0, 1.0))
+    q.max_steps = 3
+    r = footfall.FootstepPlanner().plan(q)
+    assert r.status == footfall.PlanStatus.budget_exhausted
+    footfall.save_plan_picture(str(tmp_path / "p.png"), q, r)
+    footfall.save_plan_picture(str(tmp_path / "p.svg"), q, r, label="flat")
+    assert (tmp_path / "p.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    svg = (tmp_path / "p.svg").read_text()
+    assert "<title>flat: budget_exhausted (step_budget), 3 steps" in svg
+    with pytest.raises(ValueError, match="p.gif"):
+        footfall.save_plan_picture(str(tmp_path / "p.gif"), q, r)
+    with pytest.raises(OSError, match="nowhere"):
+        footfall.save_plan_picture(str(tmp_path / "nowhere" / "p.png"), q, r)
+    colours = footfall.picture_colours()
+    assert footfall.plot.LEG_COLOURS == [colours[n] for n in ("LF", "RF", "LH", "RH")]
+    names = footfall.foothold_reason_names()
+    assert names[0] == "valid" and set(names[1:]) <= set(colours)
+    reason = fmap.reason
+    assert reason.shape == fmap.shape
+    assert np.array_equal(reason == 0, fmap.valid)
+    assert (reason == names.index("near_edge")).any()  # the map's border
 
 
 def test_the_bench_runner_matches_the_cli_and_plots(tmp_path):

@@ -101,6 +101,15 @@ void define_model(py::module_& m) {
       "Signed distance [m] of the COM from the nearest edge of the support triangle "
       "(exact predicates; negative outside).");
 
+  m.def(
+      "foothold_reason_names",
+      [] {
+        std::vector<std::string> names;
+        for (std::string_view n : foothold_reason_names()) names.emplace_back(n);
+        return names;
+      },
+      "Why a cell is or is not a foothold, in the order of FootholdMap.reason's values.");
+
   py::class_<FootholdMap, std::shared_ptr<FootholdMap>>(
       m, "FootholdMap", "The dense 2.5-D grid of foothold candidates (immutable).")
       .def_property_readonly("origin", [](const FootholdMap& f) { return f.geometry().origin_W; })
@@ -131,6 +140,19 @@ void define_model(py::module_& m) {
             return out;
           },
           "(ny, nx) booleans: may a foot stand there.")
+      .def_property_readonly(
+          "reason",
+          [](const FootholdMap& f) {
+            const GridGeometry& g = f.geometry();
+            py::array_t<std::uint8_t> out({g.ny, g.nx});
+            auto v = out.mutable_unchecked<2>();
+            for (int j = 0; j < g.ny; ++j)
+              for (int i = 0; i < g.nx; ++i)
+                v(j, i) = static_cast<std::uint8_t>(f.cell(i, j).reason);
+            return out;
+          },
+          "(ny, nx) why a foot may not stand there: an index into foothold_reason_names() "
+          "(0 valid, 1 no_support, 2 too_steep, 3 too_rough, 4 near_edge).")
       .def(
           "height_at",
           [](const FootholdMap& f, double x, double y) {

@@ -2,6 +2,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <cstdio>
 #include <memory>
 
 #include "bindings.hpp"
@@ -167,6 +168,55 @@ void define_planning(py::module_& m) {
             return planners::plan_to_json(r, q.to_cpp());
           },
           py::arg("result"), py::arg("request"), "The plan as footfall.plan JSON text.");
+
+  m.def(
+      "save_plan_picture",
+      [](const std::string& path, const PyPlanRequest& q, const PlanResult& r,
+         const std::string& label, int map_pixels) {
+        planners::PlanRequest request;  // only what the picture shows: no scorer is made
+        request.map = q.map;
+        request.start = q.start;
+        request.goal = q.goal;
+        request.goal_tolerance_m = q.goal_tolerance;
+        planners::PlanPictureOptions o;
+        o.label = label;
+        o.map_pixels = map_pixels;
+        const planners::PictureFormat format = planners::picture_format_from_path(path);
+        py::gil_scoped_release release;
+        planners::write_plan_picture(path, format, request, r, o);
+      },
+      py::arg("path"), py::arg("request"), py::arg("result"), py::arg("label") = "",
+      py::arg("map_pixels") = 900,
+      "Writes the plan picture `footfall plan --png/--svg` draws (PNG or SVG by the path's "
+      "extension): axes in metres, scale bar, height colour bar, invalid cells by reason, body "
+      "path, footsteps by leg, start, goal, legend, and a title with status and cause.");
+
+  m.def(
+      "picture_colours",
+      [] {
+        const auto hex = [](const io::Rgb& c) {
+          char buf[8];
+          std::snprintf(buf, sizeof buf, "#%02x%02x%02x", c[0], c[1], c[2]);
+          return std::string(buf);
+        };
+        py::dict d;
+        for (Leg leg : kLegs)
+          d[py::str(std::string(to_string(leg)))] = hex(planners::leg_colour(leg));
+        const auto reasons = foothold_reason_names();
+        for (std::size_t k = 1; k < reasons.size(); ++k)  // 0 is "valid": no tint
+          d[py::str(std::string(reasons[k]))] =
+              hex(planners::foothold_reason_colour(static_cast<FootholdReason>(k)));
+        const planners::PictureColours& c = planners::kPictureColours;
+        d["body_path"] = hex(c.body_path);
+        d["com_track"] = hex(c.com_track);
+        d["support_triangle"] = hex(c.support_triangle);
+        d["start"] = hex(c.start);
+        d["goal"] = hex(c.goal);
+        return d;
+      },
+      "The plan picture's colours as '#rrggbb', by leg name (LF, RF, LH, RH), foothold reason "
+      "(no_support, too_steep, too_rough, near_edge) and element (body_path, com_track, "
+      "support_triangle, start, goal): footfall.plot draws with the same ones.");
 }
 
 }  // namespace footfall::python
