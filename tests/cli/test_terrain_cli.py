@@ -213,9 +213,12 @@ def test_plan_writes_json_and_picture(tmp_path):
                t).returncode == 0
     out, png = tmp_path / "plan.json", tmp_path / "plan.png"
     r = run("plan", "--terrain", t, "--start", "1,0,0", "--goal", "4,1", "--scorer", "hand",
-            "--out", out, "--png", png)
+            "--out", out, "--png", png, "--svg", tmp_path / "plan.svg")
     assert r.returncode == 0, r.stderr
     assert r.stdout.startswith("success: hand,")
+    svg = (tmp_path / "plan.svg").read_text()
+    assert svg.startswith("<?xml") and svg.rstrip().endswith("</svg>")
+    assert "<title>success, " in svg and "x [m]" in svg and "goal (0.15 m tolerance)" in svg
     plan = json.loads(out.read_text())
     assert plan["format"] == "footfall.plan" and plan["version"] == 1
     assert plan["status"] == "success" and plan["message"]
@@ -240,10 +243,21 @@ def test_plan_failures_are_statuses_and_bad_input_exits_2(tmp_path):
     t = tmp_path / "flat.bt"
     run("terrain", "gen", "--kind", "flat", "--out", t)
     out = tmp_path / "plan.json"
-    r = run("plan", "--terrain", t, "--start", "-5,0,0", "--goal", "4,0", "--out", out)
+    svg = tmp_path / "plan.svg"
+    r = run("plan", "--terrain", t, "--start", "-5,0,0", "--goal", "4,0", "--out", out,
+            "--svg", svg)
     assert r.returncode == 0, r.stderr  # a planning outcome, not bad input
     assert json.loads(out.read_text())["status"] == "invalid_request"
     assert "off the map" in json.loads(out.read_text())["message"]
+    # The picture of a refused plan still says why and where it was meant to go.
+    text = svg.read_text()
+    assert "<title>invalid_request (invalid_request), 0 steps" in text
+    assert "start (-5.00, 0.00) yaw 0 deg (off the map) -&gt; goal (4.00, 0.00)" in text
+    # Unwritable picture paths are refused before planning, by name.
+    for option in ("--png", "--svg"):
+        expect_bad_input(run("plan", "--terrain", t, "--start", "1,0,0", "--goal", "4,0",
+                             option, tmp_path / "nowhere" / "p"), option, "nowhere",
+                         "does not exist")
     expect_bad_input(run("plan", "--terrain", t, "--goal", "4,0"), "needs --start")
     expect_bad_input(run("plan", "--terrain", t, "--start", "1,0", "--goal", "4,0"), "--start")
     expect_bad_input(run("plan", "--terrain", t, "--start", "1,0,0", "--goal", "4,0",
