@@ -662,7 +662,8 @@ std::string xml_escaped(std::string_view s) {
 }
 
 /// Cairo draws SVG text as glyph outlines: the words go into <title> and
-/// <desc> right after the opening <svg> tag, for search, screen readers and tests.
+/// <desc> right after the opening <svg> tag, for search, screen readers and
+/// tests. The map image is marked to be scaled without smoothing.
 void add_svg_words(std::string& svg, const Layout& L, const std::vector<LegendEntry>& legend) {
   const std::size_t open = svg.find("<svg");
   const std::size_t end = open == std::string::npos ? open : svg.find('>', open);
@@ -671,6 +672,9 @@ void add_svg_words(std::string& svg, const Layout& L, const std::vector<LegendEn
                      fixed(L.lo + L.span, 3) + "\nlegend:";
   for (const LegendEntry& e : legend)
     desc += (e.kind == SwatchKind::kScaleBar ? "\nscale bar: " : "\n  ") + e.text;
+  // The map's cells are data: a viewer must not blur them when it scales the image.
+  for (std::size_t k = svg.find("<image "); k != std::string::npos; k = svg.find("<image ", k + 1))
+    svg.insert(k + 7, "style=\"image-rendering:optimizeSpeed;image-rendering:pixelated\" ");
   svg.insert(end + 1, "\n<title>" + xml_escaped(L.title) + "</title>\n<desc>" + xml_escaped(desc) +
                           "</desc>");
 }
