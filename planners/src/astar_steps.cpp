@@ -1,5 +1,7 @@
 // FootstepPlanner::plan with the receding-horizon A* search.
 #include <algorithm>
+#include <cstdio>
+#include <string>
 
 #include "dead_end_check.hpp"
 #include "plan_steps.hpp"
@@ -43,6 +45,16 @@ void walk_astar(const PlanRequest& q, const StepModel& model, const Scorer& scor
     found.message = "the time budget ran out";
   }
   record_outcome(found, r);
+  if (found.status != SearchStatus::kSuccess) {
+    // Name the place: where the plan ends and what the next leg finds there.
+    const State& end = found.end(s);
+    Transition scratch;
+    char at[64];
+    std::snprintf(at, sizeof at, "; it ends at (%.2f, %.2f)", end.stance.body.p_WB.x(),
+                  end.stance.body.p_WB.y());
+    r.message += at + std::string(", where ") + std::string(to_string(end.stance.next_leg)) +
+                 " has " + mask_summary(model, end, scratch);
+  }
   const std::size_t kept =
       std::min(found.transitions.size(), static_cast<std::size_t>(q.max_steps));
   const State* prev = &s;

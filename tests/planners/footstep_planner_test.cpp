@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <numbers>
 #include <sstream>
 #include <thread>
 
@@ -402,6 +403,23 @@ TEST(FootstepPlanner, AGoalInAHoleIsBlockedAndAStartOverASmallHoleIsMoved) {
   EXPECT_EQ(refused.cause, FailureCause::kStartBlocked) << refused.message;
 }
 
+TEST(FootstepPlanner, AStartThatNoSmallShiftFreesIsTurned) {
+  // A 3 cm hole under the RH foot, and a re-place radius of 2 cm: no shift
+  // gets the foot off the hole and its edge, a turn of the body does (the
+  // foot is 0.2 m from the COM, so 15 degrees move it 5 cm).
+  const FootstepPlanner planner;
+  const RobotModel robot;
+  const Eigen::Vector2d rh = Eigen::Vector2d(1.0, 0.0) + robot.hip_B(Leg::kRH);
+  PlanRequest q = request(holed_map(rh, 0.03), {1.0, 0.0, 0.0}, {3.0, 0.0});
+  q.start_replace_radius_m = 0.02;
+  const PlanResult turned = planner.plan(q);
+  EXPECT_EQ(turned.status, PlanStatus::kSuccess) << turned.message;
+  EXPECT_TRUE(turned.start_replaced);
+  EXPECT_NE(turned.start.z(), 0.0);
+  EXPECT_LE(std::abs(turned.start.z()), 20.0 * std::numbers::pi / 180.0 + 1e-12);
+  EXPECT_LE((turned.start.head<2>() - Eigen::Vector2d(1.0, 0.0)).norm(), 0.02 + 1e-12);
+}
+
 TEST(FootstepPlanner, GreedyIsLookaheadZeroAndTheSearchReachesTheGoal) {
   const auto m = map();
   const FootstepPlanner planner;
@@ -425,6 +443,15 @@ TEST(FootstepPlanner, GreedyIsLookaheadZeroAndTheSearchReachesTheGoal) {
   EXPECT_THROW((void)footstep_search_from_string("dijkstra"), Error);
   for (std::string_view name : footstep_search_names())
     EXPECT_EQ(to_string(footstep_search_from_string(name)), name);
+  // A search that cannot move names where the plan ends and what is there.
+  PlanRequest starved = astar;
+  starved.astar.window.max_expansions = 1;
+  starved.astar.max_retries = 0;
+  const PlanResult stopped = planner.plan(starved);
+  EXPECT_EQ(stopped.status, PlanStatus::kBudgetExhausted) << stopped.message;
+  EXPECT_NE(stopped.message.find("window 1 made no progress"), std::string::npos);
+  EXPECT_NE(stopped.message.find("; it ends at (1."), std::string::npos) << stopped.message;
+  EXPECT_NE(stopped.message.find("where LH has 144 actions:"), std::string::npos);
   astar.astar.window.initial_weight = 0.5;
   const PlanResult bad = planner.plan(astar);
   EXPECT_EQ(bad.status, PlanStatus::kInvalidRequest);

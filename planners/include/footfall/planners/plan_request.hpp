@@ -89,8 +89,9 @@ struct PlanRequest {
   /// region; refuses unreachable goals before any foothold is ranked.
   BodyFeasibilityOptions feasibility{outer_feasibility_options()};
   /// A start whose feet cannot stand where asked is moved to the nearest
-  /// pose within this distance where they can (same yaw); < 0 = a quarter of
-  /// the body length, 0 = never moved [m].
+  /// pose within this distance and 20° of its yaw where they can (least
+  /// change first: |shift| / radius + |turn| / 20°); < 0 = a quarter of the
+  /// body length, 0 = never moved [m].
   double start_replace_radius_m{-1.0};
 };
 
