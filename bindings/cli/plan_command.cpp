@@ -52,7 +52,7 @@ Args plan_args() {
       {"search", "NAME",
        "how footsteps are chosen: greedy (the report: the scorer alone), lookahead (with the "
        "dead-end check) or astar (anytime weighted A* in receding windows)",
-       "lookahead"},
+       std::string(planners::to_string(planners::kDefaultFootstepSearch))},
       {"seed", "S", "seed of the body path and tie-breaks", "1"},
       {"out", "FILE", "write the plan here (JSON)", ""},
       {"png", "FILE",

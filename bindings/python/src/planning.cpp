@@ -28,7 +28,7 @@ struct PyPlanRequest {
   double max_time{10.0};
   int lookahead_steps{planners::kDefaultLookaheadSteps};
   std::string body_planner{"rrt_connect"};
-  std::string search{"lookahead"};
+  std::string search{planners::to_string(planners::kDefaultFootstepSearch)};
   std::uint64_t seed{1};
 
   planners::PlanRequest to_cpp() const {

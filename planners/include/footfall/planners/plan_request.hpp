@@ -44,6 +44,12 @@ enum class FootstepSearchKind : std::uint8_t {
   kLookahead,  ///< "lookahead": greedy with the dead-end check (lookahead_steps)
   kAstar,      ///< "astar": anytime weighted A* in receding windows (search_receding)
 };
+
+/// The search a PlanRequest uses unless told otherwise. The A* search reaches
+/// more goals on the default and hard suites, but not yet on U-turns, where
+/// its windows along the turning arc make no progress (docs/footstep-search.md).
+inline constexpr FootstepSearchKind kDefaultFootstepSearch = FootstepSearchKind::kLookahead;
+
 std::string_view to_string(FootstepSearchKind kind);
 /// @throws Error for an unknown name.
 FootstepSearchKind footstep_search_from_string(std::string_view name);
@@ -80,7 +86,7 @@ struct PlanRequest {
   /// the plan). At most kMaxLookaheadSteps.
   int lookahead_steps{kDefaultLookaheadSteps};
   /// How footsteps are chosen; lookahead_steps applies to kLookahead only.
-  FootstepSearchKind search{FootstepSearchKind::kLookahead};
+  FootstepSearchKind search{kDefaultFootstepSearch};
   /// The kAstar search's windows and budgets (its time is also bounded by max_time_s).
   RecedingOptions astar{};
   std::uint64_t seed{1};
