@@ -56,10 +56,14 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 add_executable(footfall_planners_tests planners/ompl_info_test.cpp planners/footstep_planner_test.cpp
                planners/body_feasibility_test.cpp planners/connectivity_test.cpp
-               planners/footstep_search_test.cpp planners/plan_drawing_test.cpp)
+               planners/footstep_search_test.cpp planners/plan_drawing_test.cpp
+               planners/recorded_plans_test.cpp)
 target_link_libraries(footfall_planners_tests PRIVATE footfall::planners footfall::terrain
-                      footfall_test_support GTest::gtest_main PkgConfig::CAIRO
-                      footfall_warnings)
+                      footfall_test_support nlohmann_json::nlohmann_json GTest::gtest_main
+                      PkgConfig::CAIRO footfall_warnings)
+# recorded_plans_test's fixture.
+target_compile_definitions(footfall_planners_tests PRIVATE
+  FOOTFALL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(footfall_planners_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(footfall_bench_tests bench/suite_test.cpp bench/suite_keys_test.cpp
