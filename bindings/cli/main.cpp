@@ -65,8 +65,7 @@ int main(int argc, char** argv) {
   try {
     return run(argc, argv);
   } catch (const footfall::Error& e) {
-    std::fprintf(stderr, "footfall: error: %s\n",
-                 footfall::printable(e.what(), footfall::kMaxMessageBytes).c_str());
+    std::fprintf(stderr, "footfall: error: %s\n", e.what());  // made printable by Error
     return 2;
   } catch (const std::bad_alloc&) {
     // Every input size is checked against a limit before allocating; this is

@@ -17,7 +17,7 @@ namespace footfall::terrain {
 namespace {
 
 [[noreturn]] void bad(const std::string& path, const std::string& what) {
-  throw Error("heightmap '" + path + "': " + what);
+  throw Error("heightmap " + quote_name(path) + ": " + what);
 }
 
 void check_import(const std::string& path, const HeightmapImport& im, bool uses_scale) {
@@ -60,9 +60,10 @@ std::string_view header_token(std::string_view data, std::size_t& pos) {
 long long parse_int(const std::string& path, std::string_view token, const char* field) {
   long long v = 0;
   const auto r = std::from_chars(token.data(), token.data() + token.size(), v);
+  if (r.ec == std::errc::result_out_of_range && r.ptr == token.data() + token.size())
+    bad(path, std::string("PGM header: ") + field + " " + quote_name(token) + " is too large");
   if (token.empty() || r.ec != std::errc() || r.ptr != token.data() + token.size())
-    bad(path,
-        std::string("PGM header: ") + field + " '" + std::string(token) + "' is not an integer");
+    bad(path, std::string("PGM header: ") + field + " " + quote_name(token) + " is not an integer");
   return v;
 }
 
@@ -142,8 +143,8 @@ HeightGrid read_csv_heightmap(const std::string& path, const HeightmapImport& im
         const auto r = std::from_chars(field.data(), field.data() + field.size(), v);
         if (r.ec != std::errc() || r.ptr != field.data() + field.size() || !std::isfinite(v))
           bad(path, "line " + std::to_string(line_no) + ", column " +
-                        std::to_string(row.size() + 1) + ": '" + std::string(field) +
-                        "' is not a finite height in metres");
+                        std::to_string(row.size() + 1) + ": " + quote_name(field) +
+                        " is not a finite height in metres");
         row.push_back(static_cast<float>(v + im.z_offset_m));
       }
       if (b == line.size()) break;
@@ -171,7 +172,7 @@ HeightGrid read_heightmap(const std::string& path, const HeightmapImport& im) {
 }
 
 Eigen::Vector2d write_pgm_heightmap(const std::string& path, const HeightGrid& g) {
-  g.validate("height grid for '" + path + "'");
+  g.validate("height grid for " + quote_name(path));
   float lo = std::numeric_limits<float>::infinity(), hi = -lo;
   for (float h : g.height_m) {
     if (std::isnan(h)) continue;
@@ -197,7 +198,7 @@ Eigen::Vector2d write_pgm_heightmap(const std::string& path, const HeightGrid& g
 }
 
 void write_csv_heightmap(const std::string& path, const HeightGrid& g) {
-  g.validate("height grid for '" + path + "'");
+  g.validate("height grid for " + quote_name(path));
   std::ostringstream out;
   out.precision(9);
   for (int row = 0; row < g.geometry.ny; ++row) {
@@ -214,7 +215,7 @@ void write_csv_heightmap(const std::string& path, const HeightGrid& g) {
 HeightGrid read_ihmc_heightmap(const std::string& path) {
   const std::string text = io::read_file(path, "IHMC height map");  // under kMaxInputBytes
   const auto fail = [&](const std::string& what) -> void {
-    throw Error("IHMC height map '" + path + "': " + what);
+    throw Error("IHMC height map " + quote_name(path) + ": " + what);
   };
   nlohmann::json doc = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (doc.is_discarded()) fail("not valid JSON");
@@ -265,10 +266,14 @@ HeightGrid read_ihmc_heightmap(const std::string& path) {
   for (std::size_t k = 0; k < keys.size(); ++k) {
     if (!keys[k].is_number_integer()) fail("key " + std::to_string(k) + " is not an integer");
     if (!heights[k].is_number()) fail("height " + std::to_string(k) + " is not a number");
-    const long long key = keys[k].get<long long>();
+    // An unsigned key over LLONG_MAX is read as unsigned: never wrapped to a negative.
+    const bool huge = keys[k].is_number_unsigned() &&
+                      keys[k].get<unsigned long long>() >
+                          static_cast<unsigned long long>(std::numeric_limits<long long>::max());
+    const long long key = huge ? -1 : keys[k].get<long long>();
     const double h = heights[k].get<double>();
-    if (key < 0 || key >= n * n)
-      fail("key " + std::to_string(key) + " is off the " + std::to_string(n) + " x " +
+    if (huge || key < 0 || key >= n * n)
+      fail("key " + keys[k].dump() + " is off the " + std::to_string(n) + " x " +
            std::to_string(n) + " grid");
     if (!std::isfinite(h)) fail("height " + std::to_string(k) + " is not finite");
     g.height_m[static_cast<std::size_t>(key)] = static_cast<float>(h);  // key = xi + yi·N

@@ -97,7 +97,7 @@ class OctomapOutput {
 /// must match the header's `size`.
 void check_full_octree(const std::string& path, const std::string& bytes) {
   const auto bad = [&](const std::string& what) {
-    throw Error("octree file '" + path + "': " + what);
+    throw Error("octree file " + quote_name(path) + ": " + what);
   };
   std::size_t pos = 0;
   const auto next_line = [&]() -> std::string_view {
@@ -122,7 +122,7 @@ void check_full_octree(const std::string& path, const std::string& bytes) {
     }
   }
   if (id != "OcTree")
-    bad("holds a " + (id.empty() ? std::string("tree without an id") : id) +
+    bad("holds a " + (id.empty() ? std::string("tree without an id") : quote_name(id)) +
         ", not an occupancy OcTree");
   constexpr int kMaxDepth = 16;  // OcTree's tree_depth
   constexpr std::size_t kNodeBytes = sizeof(float) + 1;
@@ -410,12 +410,12 @@ Terrain Terrain::from_layers(const std::vector<HeightGrid>& layers, const BuildO
 void Terrain::save(const std::string& path) const {
   const bool bt = path.ends_with(".bt");
   if (!bt && !path.ends_with(".ot"))
-    throw Error("terrain file '" + path + "': unknown extension (expected .bt or .ot)");
+    throw Error("terrain file " + quote_name(path) + ": unknown extension (expected .bt or .ot)");
   std::ostringstream out(std::ios::binary);
   {
     const OctomapOutput octomap;
     if (!(bt ? impl_->tree->writeBinaryConst(out) : impl_->tree->write(out)))
-      throw Error("terrain file '" + path + "': the octree could not be serialised" +
+      throw Error("terrain file " + quote_name(path) + ": the octree could not be serialised" +
                   octomap.note());
   }
   io::write_file_atomic(path, out.str());

@@ -29,7 +29,8 @@ double parse_double(const std::string& s, const std::string& where) {
   } catch (const std::exception&) {
     used = 0;
   }
-  if (used != s.size() || !std::isfinite(v)) throw Error(where + ": '" + s + "' is not a number");
+  if (used != s.size() || !std::isfinite(v))
+    throw Error(where + ": " + quote_name(s) + " is not a number");
   return v;
 }
 
@@ -41,7 +42,8 @@ long long parse_count(const std::string& s, const std::string& where) {
   } catch (const std::exception&) {
     used = 0;
   }
-  if (s.empty() || used != s.size() || v < 0) throw Error(where + ": '" + s + "' is not a count");
+  if (s.empty() || used != s.size() || v < 0)
+    throw Error(where + ": " + quote_name(s) + " is not a count");
   return v;
 }
 

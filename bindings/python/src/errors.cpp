@@ -16,7 +16,8 @@ void define_errors(py::module_& m) {
       const std::string what = e.what();
       const bool io = what.find("no such file") != std::string::npos ||
                       what.find("cannot write") != std::string::npos ||
-                      what.find("cannot read") != std::string::npos;
+                      what.find("cannot read") != std::string::npos ||
+                      what.find("cannot open") != std::string::npos;
       if (io)
         PyErr_SetString(PyExc_OSError, e.what());
       else

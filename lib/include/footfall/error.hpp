@@ -10,17 +10,11 @@
 
 namespace footfall {
 
-/// Bad input: a file, a config value or a request that footfall cannot use.
-/// The message names the input and what is wrong with it.
-class Error : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 /// `text` made safe to print: control bytes, escape codes and invalid UTF-8
 /// become `\xNN` and text over `max_bytes` is cut with a note of its full
-/// length. Applying it twice changes nothing more. Every user-supplied name
-/// echoed into a message goes through this.
+/// length. Escaping twice changes nothing more. A name or a piece of a file
+/// echoed into a message goes through this (or quote_name()), so that one
+/// long input is cut at 200 bytes and the rest of the message survives.
 std::string printable(std::string_view text, std::size_t max_bytes = 200);
 
 /// printable(text) in single quotes: `'name'`.
@@ -28,6 +22,17 @@ std::string quote_name(std::string_view text);
 
 /// The longest message footfall prints; longer ones are cut (printable()).
 inline constexpr std::size_t kMaxMessageBytes = 2000;
+
+/// Bad input: a file, a config value or a request that footfall cannot use.
+/// The message names the input and what is wrong with it. It is made safe to
+/// print here, the one place every message passes: control bytes and escape
+/// codes from a file or a name become `\xNN` and it is cut at
+/// kMaxMessageBytes (printable()), for the CLI, Python and library callers
+/// alike.
+class Error : public std::runtime_error {
+ public:
+  explicit Error(std::string_view what) : std::runtime_error(printable(what, kMaxMessageBytes)) {}
+};
 
 namespace detail {
 

@@ -282,7 +282,7 @@ void save_weights(const std::string& path, const WeightsFile& w) {
 
 WeightsFile load_weights(const std::string& path) {
   const std::string text = io::read_file(path, "weights file", io::kMaxSmallInputBytes);
-  return weights_from_json(text, "weights file '" + path + "'");
+  return weights_from_json(text, "weights file " + quote_name(path));
 }
 
 void save_checkpoint(const std::string& path, const Checkpoint& c) {
@@ -297,7 +297,7 @@ void save_checkpoint(const std::string& path, const Checkpoint& c) {
 }
 
 Checkpoint load_checkpoint(const std::string& path) {
-  const std::string source = "checkpoint '" + path + "'";
+  const std::string source = "checkpoint " + quote_name(path);
   const std::string text = io::read_file(path, "checkpoint", io::kMaxSmallInputBytes);
   const json j = io::parse_json(text, source);
   Checkpoint c{weights_from_json(text, source), 0, {}, {}, {}};
@@ -319,7 +319,7 @@ Checkpoint load_checkpoint(const std::string& path) {
     std::uint64_t x = 0;
     const auto r = std::from_chars(v.data(), v.data() + v.size(), x);
     if (v.empty() || r.ec != std::errc() || r.ptr != v.data() + v.size())
-      k.fail("'rng_state'[" + std::to_string(i) + "] '" + v + "' is not a whole number");
+      k.fail("'rng_state'[" + std::to_string(i) + "] " + quote_name(v) + " is not a whole number");
     c.rng_state[i] = x;
   }
   c.run = run_from_json(k.object("run", kRunKeys));
