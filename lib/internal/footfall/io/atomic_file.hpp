@@ -17,8 +17,16 @@ inline constexpr std::uintmax_t kMaxInputBytes = std::uintmax_t{1} << 30;
 inline constexpr std::uintmax_t kMaxSmallInputBytes = std::uintmax_t{64} << 20;
 
 /// Writes `contents` to `path` atomically: readers see the old file or the new
-/// one, never a half-written one. An existing file keeps its mode; a symlink
-/// stays a symlink (its target is replaced). @throws Error naming the path.
+/// one, never a half-written one. The new contents go to a fresh temporary
+/// file beside the target (created exclusively, 0600 while an old file's
+/// contents are replaced), which is then renamed over it.
+///
+/// An existing file keeps its mode (and, when root writes, its owner and
+/// group). A symlink is written through: its target (the end of a chain) is
+/// replaced and the link stays a link, so a link into a shared or versioned
+/// folder keeps pointing where it did; replacing the link itself would
+/// silently detach it. A FIFO or a device (`/dev/stdout`) is written in place,
+/// never renamed over. @throws Error naming the path.
 void write_file_atomic(const std::string& path, std::string_view contents);
 
 /// Reads a whole file. @param what names the input in error messages
