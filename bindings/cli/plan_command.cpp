@@ -45,7 +45,10 @@ Args plan_args() {
       {"steps", "N", "step budget", "2000"},
       {"time", "S", "time budget [s]", "10"},
       {"body-planner", "NAME",
-       "OMPL planner of the body path: rrt_connect, rrt_star, bit_star or prm_star", "rrt_connect"},
+       "OMPL planner of the body path: rrt_connect or rrt_star (the same path for the same "
+       "--seed), bit_star or prm_star (not reproducible: they draw from OMPL's own random "
+       "numbers, so their paths differ from run to run whatever --seed is; docs/planning.md)",
+       "rrt_connect"},
       {"lookahead", "N",
        "dead-end check: the chosen step must leave N more stable steps (0 = the scorer alone)",
        "2"},

@@ -112,7 +112,9 @@ void define_planning(py::module_& m) {
       .def_readwrite("lookahead_steps", &PyPlanRequest::lookahead_steps,
                      "Dead-end check depth (0 = the scorer alone decides)")
       .def_readwrite("body_planner", &PyPlanRequest::body_planner,
-                     "'rrt_connect', 'rrt_star', 'bit_star' or 'prm_star'")
+                     "'rrt_connect' or 'rrt_star' (the same path for the same seed), "
+                     "'bit_star' or 'prm_star' (not reproducible: they draw from OMPL's own "
+                     "random numbers)")
       .def_readwrite("search", &PyPlanRequest::search,
                      "greedy (the scorer alone), lookahead (with the dead-end check) or astar "
                      "(anytime weighted A* in receding windows)")
