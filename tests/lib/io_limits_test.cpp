@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -34,6 +35,20 @@ TEST(Printable, EscapesControlBytesAndCapsTheLength) {
   EXPECT_NE(p.find("5000 bytes"), std::string::npos);
   EXPECT_EQ(printable(printable("a\x07")), printable("a\x07"));
   EXPECT_EQ(quote_name("x\ty"), "'x\\x09y'");
+}
+
+TEST(Printable, EveryErrorMessageIsEscapedAndCapped) {
+  // The Error itself escapes and caps, so a message is safe wherever it is
+  // printed (the CLI, a Python exception, a library caller's log).
+  EXPECT_STREQ(Error("file 'a\x1b[2Jb': bad").what(), "file 'a\\x1b[2Jb': bad");
+  const Error long_one(std::string(5000, 'y'));
+  EXPECT_LT(std::string(long_one.what()).size(), kMaxMessageBytes + 40);
+  EXPECT_NE(std::string(long_one.what()).find("5000 bytes"), std::string::npos);
+  try {  // a rethrown message is escaped once, not twice
+    throw Error(std::string("outer: ") + Error("in\x07ner").what());
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "outer: in\\x07ner");
+  }
 }
 
 TEST(ReadFile, RefusesWhatIsNotARegularFileSayingWhatItIs) {
@@ -82,6 +97,54 @@ TEST(AtomicWrite, WritesThroughASymlinkWhichStaysASymlink) {
   EXPECT_EQ(testing::read_text(dir.file("real/target.json")), "new");
   fs::create_symlink("loop.json", dir.file("loop.json"));
   expect_error([&] { io::write_file_atomic(dir.file("loop.json"), "x"); }, {"symlink loop"});
+}
+
+TEST(AtomicWrite, NeverOpensAPlantedTemporaryName) {
+  // The temporary name is predictable (<target>.tmp.<pid>.<n>): one planted
+  // there as a symlink must not be written through. Every name the writer
+  // could try next is planted, so it refuses rather than follow one.
+  const TempDir dir;
+  testing::write_text(dir.file("victim"), "keep");
+  const std::string path = dir.file("out.json");
+  const std::string stem = path + ".tmp." + std::to_string(::getpid()) + ".";
+  for (int k = 0; k < 3000; ++k) fs::create_symlink(dir.file("victim"), stem + std::to_string(k));
+  expect_error([&] { io::write_file_atomic(path, "new"); }, {"out.json", "File exists"});
+  EXPECT_EQ(testing::read_text(dir.file("victim")), "keep");
+  EXPECT_FALSE(fs::exists(path));
+}
+
+TEST(AtomicWrite, WritesAFifoInPlaceAndLeavesItAFifo) {
+  // Renaming a file over a FIFO or a device (/dev/stdout) would replace the
+  // node itself; such an output is written into instead.
+  const TempDir dir;
+  const std::string fifo = dir.file("out.fifo");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::string got;
+  std::thread reader([&] { got = testing::read_text(fifo); });
+  io::write_file_atomic(fifo, "through the pipe");
+  reader.join();
+  EXPECT_EQ(got, "through the pipe");
+  struct stat st {};
+  ASSERT_EQ(::lstat(fifo.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISFIFO(st.st_mode));
+  EXPECT_NO_THROW(io::check_output_file(fifo, "option '--json'"));
+  expect_error([&] { io::write_file_atomic(dir.file(""), "x"); }, {"is a directory"});
+}
+
+TEST(AtomicWrite, RootKeepsTheOwnerOfTheFileItReplaces) {
+  if (::geteuid() != 0) GTEST_SKIP() << "only root can give a file to another user";
+  const TempDir dir;
+  const std::string path = dir.file("theirs.json");
+  testing::write_text(path, "old");
+  ASSERT_EQ(::chown(path.c_str(), 65534, 65534), 0);
+  ASSERT_EQ(::chmod(path.c_str(), 0640), 0);
+  io::write_file_atomic(path, "new");
+  struct stat st {};
+  ASSERT_EQ(::stat(path.c_str(), &st), 0);
+  EXPECT_EQ(st.st_uid, 65534u);
+  EXPECT_EQ(st.st_gid, 65534u);
+  EXPECT_EQ(st.st_mode & 0777, 0640u);
+  EXPECT_EQ(testing::read_text(path), "new");
 }
 
 TEST(OutputFile, IsCheckedBeforeAnyWork) {
