@@ -122,7 +122,7 @@ void check_full_octree(const std::string& path, const std::string& bytes) {
     }
   }
   if (id != "OcTree")
-    bad("holds a " + (id.empty() ? std::string("tree without an id") : quote_name(id)) +
+    bad("holds a " + (id.empty() ? std::string("tree without an id") : printable(id)) +
         ", not an occupancy OcTree");
   constexpr int kMaxDepth = 16;  // OcTree's tree_depth
   constexpr std::size_t kNodeBytes = sizeof(float) + 1;
