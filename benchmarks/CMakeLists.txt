@@ -2,10 +2,15 @@
 # suite manifests, the runner, runs.csv / summary.md / ompl.log / pictures,
 # and shard merging.
 find_package(nlohmann_json 3 REQUIRED)
+# cairo draws the suite's charts, inside suite/src/charts.cpp only.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 add_library(footfall_bench SHARED
   suite/src/suite.cpp
   suite/src/outputs.cpp
+  suite/src/charts.cpp
+  suite/src/report.cpp
   suite/src/runs_csv.cpp
   suite/src/stats.cpp
 )
@@ -20,7 +25,7 @@ target_include_directories(footfall_bench PUBLIC
 target_include_directories(footfall_bench PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
 target_link_libraries(footfall_bench
   PUBLIC footfall::core footfall::terrain footfall::planners
-  PRIVATE nlohmann_json::nlohmann_json footfall_warnings)
+  PRIVATE nlohmann_json::nlohmann_json PkgConfig::CAIRO footfall_warnings)
 
 # Google Benchmark micro-benchmarks: one target, `footfall_microbench`.
 if(FOOTFALL_BUILD_BENCHMARKS)

@@ -44,8 +44,9 @@ void old_outputs(const std::string& dir) {
 
 TEST(OutputFolder, FootfallsFilesAreKnownByName) {
   for (const char* name :
-       {"runs.csv", "runs.partial.csv", "summary.md", "ompl.log", "bench.json", "success.png",
-        "margin.png", "plan_flat_hand.png", "runs.csv.tmp.1234", "plan_flat_hand.png.tmp.99"})
+       {"runs.csv", "runs.partial.csv", "summary.md", "report.html", "ompl.log", "bench.json",
+        "success.png", "margin.png", "time_per_plan.png", "steps_per_metre.png",
+        "plan_flat_hand.png", "runs.csv.tmp.1234", "plan_flat_hand.png.tmp.99"})
     EXPECT_TRUE(is_output_file(name)) << name;
   for (const char* name : {"notes.txt", "runs.csv.bak", "plan_x.txt", "summary.md~", "sub"})
     EXPECT_FALSE(is_output_file(name)) << name;

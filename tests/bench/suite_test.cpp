@@ -483,8 +483,9 @@ TEST(Bench, SameRowsForAnyThreadCountAndShardSplit) {
   // The planner settings come through bench.json into the merged summary.
   EXPECT_NE(read_text(m + "/summary.md").find("lookahead 2; body paths rrt_connect;"),
             std::string::npos);
-  for (const char* f : {"summary.md", "ompl.log", "success.png", "margin.png",
-                        "plan_stairs_up_hand.png", "bench.json"})
+  for (const char* f :
+       {"summary.md", "report.html", "ompl.log", "success.png", "margin.png", "time_per_plan.png",
+        "steps_per_metre.png", "plan_stairs_up_hand.png", "bench.json"})
     EXPECT_TRUE(std::filesystem::exists(m + "/" + f)) << f;
 
   // Merging refuses what does not fit.

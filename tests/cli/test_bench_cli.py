@@ -53,10 +53,15 @@ def test_prints_the_success_table_and_writes_every_output(smoke):
     pictures = [f for f in os.listdir(out) if f.startswith("plan_")]
     assert sorted(pictures) == sorted(f"plan_{k}_{s}.png" for k in ("flat", "stairs_up", "ihmc")
                                       for s in ("learned", "hand"))
-    for p in pictures + ["success.png", "margin.png"]:
+    charts = ["success.png", "margin.png", "time_per_plan.png", "steps_per_metre.png"]
+    for p in pictures + charts:
         assert f"({p})" in summary
         w, h = png_size(os.path.join(out, p))
         assert w > 100 and h > 100
+    report = open(os.path.join(out, "report.html")).read()
+    assert report.count('src="data:image/png;base64,') == len(pictures + charts)
+    assert "http://" not in report and "https://" not in report
+    assert "<title>footfall suite smoke</title>" in report
     info = json.load(open(os.path.join(out, "bench.json")))
     assert info["format"] == "footfall.bench" and info["shard"] == [1, 1]
 
@@ -124,6 +129,8 @@ def test_same_seed_same_rows_for_any_thread_count_and_a_merged_split(smoke, tmp_
     assert untimed(merged) == untimed(out)
     assert sorted(f for f in os.listdir(merged) if f.endswith(".png")) == \
         sorted(f for f in os.listdir(out) if f.endswith(".png"))
+    assert open(os.path.join(merged, "report.html")).read().count("data:image/png;base64,") == \
+        len([f for f in os.listdir(out) if f.endswith(".png")])
 
 
 def test_bad_input_exits_2_with_the_reason(tmp_path):

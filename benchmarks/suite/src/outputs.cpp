@@ -25,11 +25,12 @@
 #include <set>
 #include <sstream>
 
+#include "charts.hpp"
 #include "footfall/bench/stats.hpp"
 #include "footfall/error.hpp"
 #include "footfall/io/atomic_file.hpp"
-#include "footfall/io/image.hpp"
 #include "footfall/versions.hpp"
+#include "report.hpp"
 
 namespace footfall::bench {
 
@@ -75,9 +76,24 @@ std::vector<std::string> labels_of(const SuiteInfo& s) {
   return v;
 }
 
+/// The suite's charts: file name, alt text in the summary, drawing. The one
+/// list the summary, report.html, the writer and is_output_file read.
+struct ChartFile {
+  std::string_view file, alt;
+  std::string (*draw)(const SuiteInfo&, const std::vector<RunRow>&);
+};
+constexpr std::array<ChartFile, 4> kCharts{{
+    {"success.png", "success rate", success_plot_png},
+    {"margin.png", "min margin", margin_plot_png},
+    {"time_per_plan.png", "time per plan", time_plot_png},
+    {"steps_per_metre.png", "steps per metre", steps_per_metre_plot_png},
+}};
+constexpr std::string_view kReportFile = "report.html";
+
 struct Cell {
   int n{0}, successes{0};
   std::vector<double> steps, min_margin, mean_margin, time_ms, per_step_ms;
+  std::vector<double> steps_per_m;  ///< of the successes: steps per metre of body path
 };
 
 /// Rows grouped by (kind, scorer); kind "all" collects every row.
@@ -90,6 +106,7 @@ std::map<std::pair<std::string, std::string>, Cell> cells(const std::vector<RunR
       if (ok(r)) {
         ++c.successes;
         c.steps.push_back(r.steps);
+        if (r.body_path_m > 0.0) c.steps_per_m.push_back(r.steps / r.body_path_m);
       }
       if (r.steps > 0 && std::isfinite(r.min_margin_m)) {
         c.min_margin.push_back(r.min_margin_m);
@@ -112,80 +129,6 @@ std::string percent_ci(const Cell& c) {
 std::string or_dash(double v, const char* format) {
   const std::string s = fmt(v, format);
   return s.empty() ? "–" : s;
-}
-
-// ---- plots ---------------------------------------------------------------------
-
-constexpr std::array<io::Rgb, 8> kPalette{{{31, 119, 180},
-                                           {255, 127, 14},
-                                           {44, 160, 44},
-                                           {214, 39, 40},
-                                           {148, 103, 189},
-                                           {140, 86, 75},
-                                           {227, 119, 194},
-                                           {127, 127, 127}}};
-
-struct Bar {
-  double value, low, high;  ///< NaN value: no bar
-};
-
-/// A grouped bar chart: groups (kinds) × series (scorers), whiskers low–high.
-std::string bar_chart(const std::string& title, const std::string& y_label,
-                      const std::vector<std::string>& groups,
-                      const std::vector<std::string>& series,
-                      const std::vector<std::vector<Bar>>& bars, double y_min, double y_max,
-                      double tick) {
-  const int bar_w = 16, gap = 28, left = 60, right = 20, top = 40, plot_h = 260, bottom = 40;
-  // A group is as wide as its bars or its label, whichever is wider.
-  int gw = static_cast<int>(series.size()) * bar_w + gap;
-  for (const auto& g : groups) gw = std::max(gw, io::Image::text_width(g) + 8);
-  const int legend_w = 160;
-  const int width = left + static_cast<int>(groups.size()) * gw + right + legend_w;
-  const int height = top + plot_h + bottom;
-  io::Image img(width, height);
-  const io::Rgb black{0, 0, 0}, grid{225, 225, 225};
-  const auto y_px = [&](double v) {
-    return top + plot_h - (std::clamp(v, y_min, y_max) - y_min) / (y_max - y_min) * plot_h;
-  };
-  img.text(left, 12, title, black);
-  for (double v = y_min; v <= y_max + 1e-9; v += tick) {
-    const double y = y_px(v);
-    img.line(left, y, left + static_cast<double>(groups.size()) * gw, y, grid);
-    const std::string t = fmt(v, "%g");
-    img.text(left - 6 - io::Image::text_width(t), static_cast<int>(y) - 3, t, black);
-  }
-  img.text(4, top - 16, y_label, black);
-  if (y_min < 0.0 && y_max > 0.0)
-    img.line(left, y_px(0.0), left + static_cast<double>(groups.size()) * gw, y_px(0.0), black);
-  for (std::size_t g = 0; g < groups.size(); ++g) {
-    const int x0 =
-        left + static_cast<int>(g) * gw + (gw - static_cast<int>(series.size()) * bar_w) / 2;
-    for (std::size_t k = 0; k < series.size(); ++k) {
-      const Bar& b = bars[g][k];
-      if (!std::isfinite(b.value)) continue;
-      const int x = x0 + static_cast<int>(k) * bar_w;
-      const double base = y_px(std::max(y_min, 0.0)), yv = y_px(b.value);
-      img.fill_rect(x + 1, static_cast<int>(std::min(base, yv)), x + bar_w - 1,
-                    static_cast<int>(std::max(base, yv)) + 1, kPalette[k % kPalette.size()]);
-      if (std::isfinite(b.low) && std::isfinite(b.high)) {
-        const double xc = x + 0.5 * bar_w;
-        img.line(xc, y_px(b.low), xc, y_px(b.high), black);
-        img.line(xc - 3, y_px(b.low), xc + 3, y_px(b.low), black);
-        img.line(xc - 3, y_px(b.high), xc + 3, y_px(b.high), black);
-      }
-    }
-    const int tx = left + static_cast<int>(g) * gw + (gw - io::Image::text_width(groups[g])) / 2;
-    img.text(tx, top + plot_h + 10, groups[g], black);
-  }
-  img.line(left, top, left, top + plot_h, black);
-  img.line(left, top + plot_h, left + static_cast<double>(groups.size()) * gw, top + plot_h, black);
-  const int lx = left + static_cast<int>(groups.size()) * gw + 20;
-  for (std::size_t k = 0; k < series.size(); ++k) {
-    const int ly = top + 4 + static_cast<int>(k) * 16;
-    img.fill_rect(lx, ly, lx + 10, ly + 10, kPalette[k % kPalette.size()]);
-    img.text(lx + 16, ly + 2, series[k], black);
-  }
-  return img.png_bytes();
 }
 
 }  // namespace
@@ -390,7 +333,8 @@ std::string summary_markdown(const SuiteInfo& s, const std::vector<RunRow>& rows
   o << "\nno_progress is the planner's \"stuck\" without a masked leg: the body did not move "
        "1 cm further along its path in the suite's max_steps_without_progress steps.\n\n";
 
-  o << "## Pictures\n\n![success rate](success.png)\n\n![min margin](margin.png)\n\n";
+  o << "## Pictures\n\n";
+  for (const ChartFile& c : kCharts) o << "![" << c.alt << "](" << c.file << ")\n\n";
   for (const std::string& p : pictures) o << "![" << p << "](" << p << ")\n";
   o << "\nThe plans show terrain height (colour), the body path (white), footsteps per leg "
        "(LF red, RF blue, LH orange, RH cyan), the COM track (black) and every tenth support "
@@ -501,58 +445,81 @@ std::string ompl_log(const SuiteInfo& s, const std::vector<RunRow>& rows, double
 
 namespace {
 
-/// One bar per kind (then "all") × scorer; none where `bar` gives none.
-std::vector<std::vector<Bar>> bars_of(const SuiteInfo& s, const std::vector<RunRow>& rows,
-                                      const std::vector<std::string>& kinds,
-                                      const std::function<std::optional<Bar>(const Cell&)>& bar) {
+/// A chart of one cell per kind (then "all") × scorer, from the summary's cells.
+charts::Chart chart_of(const SuiteInfo& s, const std::vector<RunRow>& rows,
+                       const std::function<charts::Range(const Cell&)>& range) {
+  charts::Chart c;
+  c.groups = kinds_of(rows);
+  c.groups.push_back("all");
+  c.series = labels_of(s);
   const auto m = cells(rows);
-  std::vector<std::vector<Bar>> bars;
-  for (const auto& kind : kinds) {
-    bars.emplace_back();
-    for (const auto& l : labels_of(s)) {
+  const charts::Range none{NAN, NAN, NAN, NAN, NAN};
+  for (const auto& kind : c.groups) {
+    c.values.emplace_back();
+    for (const auto& l : c.series) {
       const auto it = m.find({kind, l});
-      const std::optional<Bar> b = it == m.end() ? std::nullopt : bar(it->second);
-      bars.back().push_back(b.value_or(Bar{std::nan(""), 0, 0}));
+      c.values.back().push_back(it == m.end() ? none : range(it->second));
     }
   }
-  return bars;
+  return c;
 }
 
-std::vector<std::string> kinds_and_all(const std::vector<RunRow>& rows) {
-  auto kinds = kinds_of(rows);
-  kinds.push_back("all");
-  return kinds;
+/// Median, quartiles and range of `v` × `scale`; NaN for none.
+charts::Range spread(const std::vector<double>& v, double scale) {
+  if (v.empty()) return {NAN, NAN, NAN, NAN, NAN};
+  return {scale * *std::min_element(v.begin(), v.end()), scale * quantile(v, 0.25),
+          scale * median(v), scale * quantile(v, 0.75),
+          scale * *std::max_element(v.begin(), v.end())};
 }
+
+constexpr const char* kBoxes = "box: quartiles; line: median; whiskers: smallest to largest";
 
 }  // namespace
 
 std::string success_plot_png(const SuiteInfo& s, const std::vector<RunRow>& rows) {
-  const auto kinds = kinds_and_all(rows);
-  const auto bars = bars_of(s, rows, kinds, [](const Cell& c) -> std::optional<Bar> {
-    if (c.n == 0) return std::nullopt;
-    const Interval i = wilson_interval(c.successes, c.n);
-    return Bar{100.0 * c.successes / c.n, 100.0 * i.low, 100.0 * i.high};
+  charts::Chart c = chart_of(s, rows, [](const Cell& cell) {
+    if (cell.n == 0) return charts::Range{NAN, NAN, NAN, NAN, NAN};
+    const Interval i = wilson_interval(cell.successes, cell.n);
+    const double rate = 100.0 * cell.successes / cell.n;
+    return charts::Range{100.0 * i.low, rate, rate, rate, 100.0 * i.high};
   });
-  return bar_chart("success rate per kind and scorer (95 % Wilson interval), suite " + s.name,
-                   "success %", kinds, labels_of(s), bars, 0.0, 100.0, 25.0);
+  c.title = "Success rate per terrain kind and scorer, suite " + s.name;
+  c.subtitle = "bar: runs that reached the goal; whisker: the 95 % Wilson score interval";
+  c.y_label = "success [%]";
+  c.style = charts::Style::kBars;
+  c.y_min = 0.0;
+  c.y_max = 100.0;
+  return charts::chart_png(c);
 }
 
 std::string margin_plot_png(const SuiteInfo& s, const std::vector<RunRow>& rows) {
-  const auto kinds = kinds_and_all(rows);
-  double lo = 0.0, hi = 10.0;
-  const auto bars = bars_of(s, rows, kinds, [&](const Cell& c) -> std::optional<Bar> {
-    if (c.min_margin.empty()) return std::nullopt;
-    const Bar b{1e3 * median(c.min_margin), 1e3 * quantile(c.min_margin, 0.25),
-                1e3 * quantile(c.min_margin, 0.75)};
-    lo = std::min(lo, b.low);
-    hi = std::max(hi, b.high);
-    return b;
-  });
-  const double tick = hi - lo > 100 ? 25.0 : 10.0;
-  lo = std::floor(lo / tick) * tick;
-  hi = std::ceil(hi / tick) * tick;
-  return bar_chart("min margin per run (mm): median and quartiles, suite " + s.name, "margin (mm)",
-                   kinds, labels_of(s), bars, lo, hi, tick);
+  charts::Chart c =
+      chart_of(s, rows, [](const Cell& cell) { return spread(cell.min_margin, 1e3); });
+  c.title = "Smallest stability margin of each run, suite " + s.name;
+  c.subtitle = std::string("runs that took a step; ") + kBoxes;
+  c.y_label = "min margin [mm]";
+  c.style = charts::Style::kBoxes;
+  return charts::chart_png(c);
+}
+
+std::string time_plot_png(const SuiteInfo& s, const std::vector<RunRow>& rows) {
+  charts::Chart c = chart_of(s, rows, [](const Cell& cell) { return spread(cell.time_ms, 1.0); });
+  c.title = "Planning time per run, suite " + s.name;
+  c.subtitle = std::string("every run; ") + kBoxes + "; log scale";
+  c.y_label = "time per plan [ms]";
+  c.style = charts::Style::kBoxes;
+  c.log_y = true;
+  return charts::chart_png(c);
+}
+
+std::string steps_per_metre_plot_png(const SuiteInfo& s, const std::vector<RunRow>& rows) {
+  charts::Chart c =
+      chart_of(s, rows, [](const Cell& cell) { return spread(cell.steps_per_m, 1.0); });
+  c.title = "Steps per metre of body path, suite " + s.name;
+  c.subtitle = std::string("successful runs; ") + kBoxes;
+  c.y_label = "steps per metre [1/m]";
+  c.style = charts::Style::kBoxes;
+  return charts::chart_png(c);
 }
 
 // ---- writing and merging -----------------------------------------------------------
@@ -675,11 +642,14 @@ void write_all(const std::string& dir, const SuiteInfo& s, const std::vector<Run
   const std::vector<RunRow> rows = parse_runs_csv(csv, "runs.csv");
   const fs::path d(dir);
   io::write_file_atomic((d / kRunsFile).string(), csv);
-  io::write_file_atomic((d / "summary.md").string(),
-                        summary_markdown(s, rows, pictures, seconds, threads));
+  const std::string summary = summary_markdown(s, rows, pictures, seconds, threads);
+  io::write_file_atomic((d / "summary.md").string(), summary);
   io::write_file_atomic((d / "ompl.log").string(), ompl_log(s, rows, seconds));
-  io::write_file_atomic((d / "success.png").string(), success_plot_png(s, rows));
-  io::write_file_atomic((d / "margin.png").string(), margin_plot_png(s, rows));
+  for (const ChartFile& c : kCharts) io::write_file_atomic((d / c.file).string(), c.draw(s, rows));
+  io::write_file_atomic((d / kReportFile).string(),
+                        report_html(s.name, summary, [&](const std::string& file) {
+                          return io::read_file((d / file).string(), "bench picture");
+                        }));
   io::write_file_atomic(
       (d / "bench.json").string(),
       info_json(s, shard, threads, seconds, rows.size(), pictures, true).dump(1) + "\n");
@@ -710,14 +680,15 @@ json read_bench_json(const fs::path& dir, const std::string& what) {
 }  // namespace
 
 bool is_output_file(std::string_view name) {
-  static constexpr std::array<std::string_view, 7> kFiles = {
-      kRunsFile,    kPartialRunsFile, "summary.md", "ompl.log",
-      "bench.json", "success.png",    "margin.png"};
-  for (std::string_view f : kFiles) {
-    if (name == f) return true;
-    // A temporary name of io::write_file_atomic left by a killed write.
-    if (name.starts_with(f) && name.substr(f.size()).starts_with(".tmp.")) return true;
-  }
+  static constexpr std::array<std::string_view, 6> kFiles = {
+      kRunsFile, kPartialRunsFile, "summary.md", "ompl.log", "bench.json", kReportFile};
+  const auto is = [&](std::string_view f) {
+    // Or a temporary name of io::write_file_atomic left by a killed write.
+    return name == f || (name.starts_with(f) && name.substr(f.size()).starts_with(".tmp."));
+  };
+  if (std::any_of(kFiles.begin(), kFiles.end(), is)) return true;
+  if (std::any_of(kCharts.begin(), kCharts.end(), [&](const ChartFile& c) { return is(c.file); }))
+    return true;
   return is_picture_name(name) || (name.find(".png.tmp.") != std::string_view::npos &&
                                    is_picture_name(name.substr(0, name.find(".png.tmp.") + 4)));
 }

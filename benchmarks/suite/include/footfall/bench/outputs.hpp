@@ -6,7 +6,9 @@
 ///               comparison and failure causes, linking the pictures
 ///   ompl.log    OMPL's benchmark log format, one "planner" per scorer
 ///   bench.json  what ran: suite, shard, scorers, counts (for merging)
-///   *.png       plans over terrain, success and margin plots
+///   report.html summary.md as one self-contained page, every picture embedded
+///   *.png       plans over terrain; success, margin, time and steps-per-metre
+///               charts
 /// The folder is written as a whole: into a temporary sibling folder, which
 /// then takes the folder's place (write_folder_atomic).
 
@@ -62,10 +64,15 @@ std::string summary_markdown(const SuiteInfo& suite, const std::vector<RunRow>& 
 std::string success_table(const SuiteInfo& suite, const std::vector<RunRow>& rows);
 /// The runs in OMPL's benchmark log format (readable by ompl_benchmark_statistics).
 std::string ompl_log(const SuiteInfo& suite, const std::vector<RunRow>& rows, double seconds);
-/// Success rate per kind × scorer with its 95 % interval, as a bar chart.
+/// Success rate per kind × scorer with its 95 % interval, as a bar chart (PNG).
 std::string success_plot_png(const SuiteInfo& suite, const std::vector<RunRow>& rows);
-/// The min margin of every run with at least one step, per kind × scorer (median and IQR).
+/// The min margin of every run with at least one step, per kind × scorer: a
+/// box plot (quartiles, median, smallest to largest) [mm].
 std::string margin_plot_png(const SuiteInfo& suite, const std::vector<RunRow>& rows);
+/// The planning time of every run, per kind × scorer: a box plot on a log axis [ms].
+std::string time_plot_png(const SuiteInfo& suite, const std::vector<RunRow>& rows);
+/// Steps per metre of body path of the successful runs, per kind × scorer: a box plot.
+std::string steps_per_metre_plot_png(const SuiteInfo& suite, const std::vector<RunRow>& rows);
 
 /// Checks, before any run, that `dir` can be a bench output folder: not a
 /// file, not `/` or a system folder (/bin, /boot, /dev, /etc, /lib*, /proc,
@@ -79,8 +86,9 @@ void check_output_folder(const std::string& dir, std::string_view what);
 bool is_output_folder(const std::string& dir);
 
 /// Whether a file in an output folder is one footfall writes there (runs.csv,
-/// runs.partial.csv, summary.md, ompl.log, bench.json, success.png,
-/// margin.png, plan_*.png, and their temporary names): the rest is the
+/// runs.partial.csv, summary.md, report.html, ompl.log, bench.json,
+/// success.png, margin.png, time_per_plan.png, steps_per_metre.png,
+/// plan_*.png, and their temporary names): the rest is the
 /// user's, and is kept when the folder is replaced.
 bool is_output_file(std::string_view name);
 

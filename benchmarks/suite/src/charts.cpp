@@ -1,0 +1,396 @@
+// The suite's charts, drawn with cairo: the only file of footfall::bench that
+// includes it. Text sizes, font and padding follow the plan pictures
+// (planners/src/plan_drawing.cpp).
+
+#include "charts.hpp"
+
+#include <cairo.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "footfall/error.hpp"
+
+namespace footfall::bench::charts {
+
+namespace {
+
+// One colour per scorer, in the suite's order (Tableau's ten, which stay
+// apart for the common colour-vision deficiencies in their first four).
+constexpr std::array<io::Rgb, 10> kScorerColours{{{31, 119, 180},
+                                                  {255, 127, 14},
+                                                  {44, 160, 44},
+                                                  {214, 39, 40},
+                                                  {148, 103, 189},
+                                                  {140, 86, 75},
+                                                  {227, 119, 194},
+                                                  {127, 127, 127},
+                                                  {188, 189, 34},
+                                                  {23, 190, 207}}};
+
+constexpr const char* kFont = "sans-serif";
+constexpr double kTitleSize = 18.0;
+constexpr double kTextSize = 13.0;
+constexpr double kTickSize = 12.0;
+constexpr double kPad = 16.0;
+
+// The layout [px]: fixed, so every chart of a suite has one size.
+constexpr int kHeight = 440;
+constexpr int kMinWidth = 720;
+constexpr int kLeft = 84;                  // y label and tick labels
+constexpr int kPlotTop = 72;               // title and subtitle above
+constexpr int kPlotBottom = kHeight - 60;  // kind labels and the x label below
+constexpr int kMinGroupWidth = 110;        // room for a kind's name
+constexpr int kSlot = 20;                  // one scorer's mark and its gap
+constexpr int kMark = 16;                  // a bar's or box's width
+constexpr int kLegendGap = 24;
+constexpr int kLegendWidth = 180;
+constexpr double kLegendRow = 22.0;
+constexpr int kSwatch = 14;
+constexpr int kMinBox = 8;  // a box never thinner, so its colour shows
+
+constexpr io::Rgb kBlack{0, 0, 0};
+constexpr io::Rgb kGrid{225, 225, 225};
+constexpr io::Rgb kGrey{60, 60, 60};
+
+struct SurfaceDeleter {
+  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
+};
+struct ContextDeleter {
+  void operator()(cairo_t* c) const { cairo_destroy(c); }
+};
+using Surface = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
+using Context = std::unique_ptr<cairo_t, ContextDeleter>;
+
+void check(cairo_status_t status, const char* what) {
+  if (status != CAIRO_STATUS_SUCCESS)
+    throw Error(std::string("suite chart: ") + what + ": " + cairo_status_to_string(status));
+}
+
+cairo_status_t append_bytes(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+void set_colour(cairo_t* cr, const io::Rgb& c) {
+  cairo_set_source_rgb(cr, c[0] / 255.0, c[1] / 255.0, c[2] / 255.0);
+}
+
+int group_width(std::size_t series) {
+  return std::max(kMinGroupWidth, kSlot * static_cast<int>(series) + 30);
+}
+
+/// 1, 2 or 5 × 10^k: the smallest not below `raw`.
+double nice_step(double raw) {
+  if (!(raw > 0.0) || !std::isfinite(raw)) return 1.0;
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * mag >= raw * (1.0 - 1e-9)) return m * mag;
+  return 10.0 * mag;
+}
+
+std::string fixed(double v, int decimals) {
+  if (std::fabs(v) < 0.5 * std::pow(10.0, -decimals)) v = 0.0;  // no "-0"
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+  return buf;
+}
+
+std::string general(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+/// Text in one font, measured and drawn.
+class Writer {
+ public:
+  explicit Writer(cairo_t* cr) : cr_(cr) {}
+
+  double width(const std::string& s, double size, bool bold = false) const {
+    font(size, bold);
+    cairo_text_extents_t e;
+    cairo_text_extents(cr_, s.c_str(), &e);
+    return e.x_advance;
+  }
+  /// Draws `s` with its baseline at y; `align` 0 left, 0.5 centre, 1 right.
+  void text(double x, double y, const std::string& s, double size, bool bold = false,
+            double align = 0.0, const io::Rgb& colour = kBlack) const {
+    const double w = align != 0.0 ? width(s, size, bold) : 0.0;
+    font(size, bold);
+    set_colour(cr_, colour);
+    cairo_move_to(cr_, x - align * w, y);
+    cairo_show_text(cr_, s.c_str());
+    cairo_new_path(cr_);
+  }
+  /// Text rotated a quarter turn anticlockwise, centred on (x, y).
+  void vertical(double x, double y, const std::string& s, double size) const {
+    const double w = width(s, size);
+    cairo_save(cr_);
+    cairo_translate(cr_, x, y);
+    cairo_rotate(cr_, -M_PI / 2);
+    text(-0.5 * w, 0.35 * size, s, size);
+    cairo_restore(cr_);
+  }
+  /// `s` cut with an ellipsis to fit `max_width`.
+  std::string fit(const std::string& s, double size, double max_width, bool bold = false) const {
+    if (width(s, size, bold) <= max_width) return s;
+    std::string cut = s;
+    while (!cut.empty() && width(cut + "...", size, bold) > max_width) {
+      while (!cut.empty() && (static_cast<unsigned char>(cut.back()) & 0xC0U) == 0x80U)
+        cut.pop_back();
+      if (!cut.empty()) cut.pop_back();
+    }
+    return cut + "...";
+  }
+
+ private:
+  void font(double size, bool bold) const {
+    cairo_select_font_face(cr_, kFont, CAIRO_FONT_SLANT_NORMAL,
+                           bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_font_size(cr_, size);
+  }
+  cairo_t* cr_;
+};
+
+void set_font_options(cairo_t* cr) {
+  cairo_font_options_t* o = cairo_font_options_create();
+  cairo_font_options_set_antialias(o, CAIRO_ANTIALIAS_GRAY);
+  cairo_font_options_set_hint_style(o, CAIRO_HINT_STYLE_SLIGHT);
+  cairo_font_options_set_hint_metrics(o, CAIRO_HINT_METRICS_OFF);
+  cairo_set_font_options(cr, o);
+  cairo_font_options_destroy(o);
+}
+
+/// The y axis: its ends, the map from values to pixels and its ticks.
+struct Axis {
+  bool log{false};
+  double lo{0.0}, hi{1.0};                            // in axis units: the value, or its log10
+  std::vector<std::pair<double, std::string>> ticks;  // (value, label)
+
+  double unit(double v) const {
+    if (!log) return v;
+    return v > 0.0 ? std::log10(v) : lo;
+  }
+  double pixel(double v) const {
+    const double t = std::clamp((unit(v) - lo) / (hi - lo), 0.0, 1.0);
+    return kPlotBottom - t * (kPlotBottom - kPlotTop);
+  }
+};
+
+Axis make_axis(const Chart& c, bool& any) {
+  double lo = INFINITY, hi = -INFINITY;
+  any = false;
+  for (const auto& group : c.values)
+    for (const Range& r : group) {
+      if (!std::isfinite(r.mid)) continue;
+      any = true;
+      for (double v : {r.low, r.q1, r.mid, r.q3, r.high})
+        if (std::isfinite(v) && (!c.log_y || v > 0.0)) {
+          lo = std::min(lo, v);
+          hi = std::max(hi, v);
+        }
+    }
+  Axis a;
+  a.log = c.log_y;
+  if (c.log_y) {
+    if (!std::isfinite(lo)) lo = hi = 1.0;
+    if (c.y_min) lo = *c.y_min;
+    if (c.y_max) hi = *c.y_max;
+    a.lo = std::floor(std::log10(lo) + 1e-9);
+    a.hi = std::ceil(std::log10(hi) - 1e-9);
+    if (a.hi <= a.lo) a.hi = a.lo + 1.0;
+    const bool fine = a.hi - a.lo <= 2.0;
+    for (double k = a.lo; k <= a.hi + 1e-9; k += 1.0)
+      for (double m : {1.0, 2.0, 5.0}) {
+        if (m != 1.0 && (!fine || k >= a.hi - 1e-9)) continue;
+        const double v = m * std::pow(10.0, k);
+        a.ticks.emplace_back(v, general(v));
+      }
+    return a;
+  }
+  if (!std::isfinite(lo)) lo = hi = 0.0;
+  lo = c.y_min.value_or(std::min(lo, 0.0));
+  hi = c.y_max.value_or(hi);
+  if (!(hi - lo > 1e-12)) hi = lo + 1.0;
+  const double step = nice_step((hi - lo) / 5.0);
+  a.lo = c.y_min ? lo : std::floor(lo / step + 1e-9) * step;
+  a.hi = c.y_max ? hi : std::ceil(hi / step - 1e-9) * step;
+  const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
+  for (double v = std::ceil(a.lo / step - 1e-9) * step; v <= a.hi + 1e-9 * step; v += step)
+    a.ticks.emplace_back(v, fixed(v, decimals));
+  return a;
+}
+
+/// A filled rectangle on whole pixels with a dark edge inside it.
+void mark_rect(cairo_t* cr, double x0, double y0, double x1, double y1, const io::Rgb& colour) {
+  x0 = std::round(x0);
+  x1 = std::round(x1);
+  y0 = std::round(y0);
+  y1 = std::round(y1);
+  if (y1 < y0) std::swap(y0, y1);
+  cairo_rectangle(cr, x0, y0, x1 - x0, y1 - y0);
+  set_colour(cr, colour);
+  cairo_fill(cr);
+  if (y1 - y0 >= 2.0) {
+    cairo_rectangle(cr, x0 + 0.5, y0 + 0.5, x1 - x0 - 1.0, y1 - y0 - 1.0);
+    set_colour(cr, kBlack);
+    cairo_set_line_width(cr, 1.0);
+    cairo_stroke(cr);
+  }
+}
+
+/// A whisker from y0 to y1 at x, with caps.
+void whisker(cairo_t* cr, double x, double y0, double y1) {
+  if (!std::isfinite(y0) || !std::isfinite(y1)) return;
+  x = std::round(x) + 0.5;
+  y0 = std::round(y0) + 0.5;
+  y1 = std::round(y1) + 0.5;
+  cairo_move_to(cr, x, y0);
+  cairo_line_to(cr, x, y1);
+  for (double y : {y0, y1}) {
+    cairo_move_to(cr, x - 4.0, y);
+    cairo_line_to(cr, x + 4.0, y);
+  }
+  set_colour(cr, kBlack);
+  cairo_set_line_width(cr, 1.0);
+  cairo_stroke(cr);
+}
+
+void draw_mark(cairo_t* cr, const Chart& c, const Axis& a, const Range& r, double cx,
+               const io::Rgb& colour) {
+  const double x0 = cx - 0.5 * kMark, x1 = cx + 0.5 * kMark;
+  if (c.style == Style::kBars) {
+    const double base = a.pixel(a.log ? std::pow(10.0, a.lo) : std::clamp(0.0, a.lo, a.hi));
+    mark_rect(cr, x0, base, x1, a.pixel(r.mid), colour);
+    if (std::isfinite(r.low) && std::isfinite(r.high))
+      whisker(cr, cx, a.pixel(r.low), a.pixel(r.high));
+    return;
+  }
+  const double mid = std::round(a.pixel(r.mid));
+  double top = a.pixel(std::isfinite(r.q3) ? r.q3 : r.mid);
+  double bottom = a.pixel(std::isfinite(r.q1) ? r.q1 : r.mid);
+  top = std::min(top, mid - 0.5 * kMinBox);
+  bottom = std::max(bottom, mid + 0.5 * kMinBox);
+  if (std::isfinite(r.high)) whisker(cr, cx, a.pixel(r.high), top);
+  if (std::isfinite(r.low)) whisker(cr, cx, bottom, a.pixel(r.low));
+  mark_rect(cr, x0, top, x1, bottom, colour);
+  cairo_move_to(cr, std::round(x0), mid);
+  cairo_line_to(cr, std::round(x1), mid);
+  set_colour(cr, kBlack);
+  cairo_set_line_width(cr, 2.0);
+  cairo_stroke(cr);
+}
+
+}  // namespace
+
+Size chart_size(std::size_t groups, std::size_t series) {
+  const int plot_w = static_cast<int>(groups) * group_width(series);
+  return {std::max(kMinWidth, kLeft + plot_w + kLegendGap + kLegendWidth + static_cast<int>(kPad)),
+          kHeight};
+}
+
+io::Rgb scorer_colour(std::size_t index) { return kScorerColours[index % kScorerColours.size()]; }
+
+std::string chart_png(const Chart& c) {
+  FOOTFALL_CHECK(c.values.size() == c.groups.size(), c.values.size(), c.groups.size());
+  for (const auto& g : c.values) FOOTFALL_CHECK(g.size() == c.series.size(), g.size());
+  const Size size = chart_size(c.groups.size(), c.series.size());
+  const int gw = group_width(c.series.size());
+  const double plot_right = kLeft + static_cast<double>(c.groups.size()) * gw;
+
+  Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, size.width, size.height));
+  check(cairo_surface_status(surface.get()), "surface");
+  {
+    Context context(cairo_create(surface.get()));
+    cairo_t* cr = context.get();
+    set_font_options(cr);
+    const Writer w(cr);
+    cairo_set_source_rgb(cr, 1.0, 1.0, 1.0);
+    cairo_paint(cr);
+
+    w.text(kPad, kPad + kTitleSize, w.fit(c.title, kTitleSize, size.width - 2 * kPad, true),
+           kTitleSize, true);
+    w.text(kPad, kPad + kTitleSize + 8.0 + kTextSize,
+           w.fit(c.subtitle, kTextSize, size.width - 2 * kPad), kTextSize, false, 0.0, kGrey);
+
+    bool any = false;
+    const Axis a = make_axis(c, any);
+    cairo_set_line_width(cr, 1.0);
+    for (const auto& [v, label] : a.ticks) {
+      const double y = std::round(a.pixel(v)) + 0.5;
+      cairo_move_to(cr, kLeft, y);
+      cairo_line_to(cr, plot_right, y);
+      set_colour(cr, kGrid);
+      cairo_stroke(cr);
+      cairo_move_to(cr, kLeft - 5.0, y);
+      cairo_line_to(cr, kLeft, y);
+      set_colour(cr, kBlack);
+      cairo_stroke(cr);
+      w.text(kLeft - 8.0, y + 0.35 * kTickSize, label, kTickSize, false, 1.0);
+    }
+    if (!a.log && a.lo < 0.0 && a.hi > 0.0) {  // the zero line
+      const double y = std::round(a.pixel(0.0)) + 0.5;
+      cairo_move_to(cr, kLeft, y);
+      cairo_line_to(cr, plot_right, y);
+      set_colour(cr, kGrey);
+      cairo_stroke(cr);
+    }
+    // "all" (the last group) is set apart from the kinds.
+    if (c.groups.size() > 1 && c.groups.back() == "all") {
+      const double x = plot_right - gw + 0.5;
+      const double dash[] = {4.0, 3.0};
+      cairo_set_dash(cr, dash, 2, 0.0);
+      cairo_move_to(cr, x, kPlotTop);
+      cairo_line_to(cr, x, kPlotBottom);
+      set_colour(cr, kGrey);
+      cairo_stroke(cr);
+      cairo_set_dash(cr, nullptr, 0, 0.0);
+    }
+
+    const double slots = kSlot * static_cast<double>(c.series.size());
+    for (std::size_t g = 0; g < c.groups.size(); ++g) {
+      const double gx = kLeft + static_cast<double>(g) * gw;
+      for (std::size_t k = 0; k < c.series.size(); ++k) {
+        const Range& r = c.values[g][k];
+        if (!std::isfinite(r.mid)) continue;
+        const double cx = std::round(gx + 0.5 * (gw - slots) + (k + 0.5) * kSlot);
+        draw_mark(cr, c, a, r, cx, scorer_colour(k));
+      }
+      w.text(gx + 0.5 * gw, kPlotBottom + 8.0 + kTickSize, w.fit(c.groups[g], kTickSize, gw - 6.0),
+             kTickSize, false, 0.5);
+    }
+    if (!any)
+      w.text(0.5 * (kLeft + plot_right), 0.5 * (kPlotTop + kPlotBottom), "no runs with a value",
+             kTextSize, false, 0.5, kGrey);
+
+    cairo_set_line_width(cr, 1.0);
+    set_colour(cr, kBlack);
+    cairo_move_to(cr, kLeft - 0.5, kPlotTop);
+    cairo_line_to(cr, kLeft - 0.5, kPlotBottom + 0.5);
+    cairo_line_to(cr, plot_right, kPlotBottom + 0.5);
+    cairo_stroke(cr);
+    w.text(0.5 * (kLeft + plot_right), kHeight - kPad, "terrain kind", kTextSize, false, 0.5);
+    w.vertical(kPad + 0.5 * kTextSize, 0.5 * (kPlotTop + kPlotBottom), c.y_label, kTextSize);
+
+    // The legend: one colour per scorer.
+    const double lx = plot_right + kLegendGap;
+    w.text(lx, kPlotTop + kTextSize, "scorer", kTextSize, true);
+    for (std::size_t k = 0; k < c.series.size(); ++k) {
+      const double cy = kPlotTop + kTextSize + 8.0 + (k + 0.5) * kLegendRow;
+      const double sy = std::round(cy - 0.5 * kSwatch);
+      mark_rect(cr, lx, sy, lx + kSwatch, sy + kSwatch, scorer_colour(k));
+      w.text(lx + kSwatch + 8.0, cy + 0.35 * kTextSize,
+             w.fit(c.series[k], kTextSize, kLegendWidth - kSwatch - 8.0), kTextSize);
+    }
+    check(cairo_status(cr), "drawing");
+  }
+  std::string png;
+  check(cairo_surface_write_to_png_stream(surface.get(), append_bytes, &png), "PNG");
+  return png;
+}
+
+}  // namespace footfall::bench::charts
