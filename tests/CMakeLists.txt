@@ -63,9 +63,13 @@ target_link_libraries(footfall_planners_tests PRIVATE footfall::planners footfal
 gtest_discover_tests(footfall_planners_tests DISCOVERY_TIMEOUT 60)
 
 add_executable(footfall_bench_tests bench/suite_test.cpp bench/suite_keys_test.cpp
-                                   bench/output_folder_test.cpp)
+                                   bench/output_folder_test.cpp bench/charts_test.cpp)
 target_link_libraries(footfall_bench_tests PRIVATE footfall::bench footfall_test_support
-                      nlohmann_json::nlohmann_json GTest::gtest_main footfall_warnings)
+                      nlohmann_json::nlohmann_json GTest::gtest_main PkgConfig::CAIRO
+                      footfall_warnings)
+# charts_test reads the chart layout and scorer colours (charts.hpp, private)
+# and its PNGs back with cairo.
+target_include_directories(footfall_bench_tests PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks/suite/src)
 gtest_discover_tests(footfall_bench_tests DISCOVERY_TIMEOUT 60)
 
 # The CLI end to end: exit codes, messages and outputs. Debian's python3 (with
