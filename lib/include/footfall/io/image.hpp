@@ -1,13 +1,13 @@
 #pragma once
 /// @file
-/// A small RGB raster with the drawing footfall's pictures need, written as
-/// PNG. Pixel (0, 0) is the top-left corner.
+/// A small RGB raster, written as PNG: the terrain pictures (`footfall terrain
+/// ... --png`), and the height colour map the cairo pictures share. Pixel
+/// (0, 0) is the top-left corner.
 
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include "footfall/model/foothold_map.hpp"
@@ -26,16 +26,6 @@ class Image {
   Rgb pixel(int x, int y) const;
   /// Sets a pixel; outside the image nothing happens.
   void set(int x, int y, Rgb colour);
-  void line(double x0, double y0, double x1, double y1, Rgb colour, int thickness = 1);
-  void disc(double cx, double cy, double radius, Rgb colour);
-  /// Fills the rectangle [x0, x1) × [y0, y1), clipped to the image.
-  void fill_rect(int x0, int y0, int x1, int y1, Rgb colour);
-  /// Draws `text` in a 5×7 pixel font, each pixel `scale`² on screen, its
-  /// top-left corner at (x, y). Letters print as capitals; characters
-  /// outside the font print as '?'.
-  void text(int x, int y, std::string_view text, Rgb colour, int scale = 1);
-  /// The width `text` takes at `scale` [pixels].
-  static int text_width(std::string_view text, int scale = 1);
 
   /// Writes a PNG (8-bit RGB) through a temporary file and a rename.
   /// @throws Error naming the path.
