@@ -275,6 +275,14 @@ void draw_mark(cairo_t* cr, const Chart& c, const Axis& a, const Range& r, doubl
   double bottom = a.pixel(std::isfinite(r.q1) ? r.q1 : r.mid);
   top = std::min(top, mid - 0.5 * kMinBox);
   bottom = std::max(bottom, mid + 0.5 * kMinBox);
+  if (bottom > kPlotBottom) {  // a thin box at the axis' end stays inside the plot
+    top -= bottom - kPlotBottom;
+    bottom = kPlotBottom;
+  }
+  if (top < kPlotTop) {
+    bottom += kPlotTop - top;
+    top = kPlotTop;
+  }
   if (std::isfinite(r.high)) whisker(cr, cx, a.pixel(r.high), top);
   if (std::isfinite(r.low)) whisker(cr, cx, bottom, a.pixel(r.low));
   mark_rect(cr, x0, top, x1, bottom, colour);
