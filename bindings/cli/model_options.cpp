@@ -4,7 +4,11 @@
 #include <cmath>
 
 #include "footfall/error.hpp"
+#include "footfall/model/action_grid.hpp"
 #include "footfall/model/foothold_presets.hpp"
+#include "footfall/model/robot_model.hpp"
+#include "footfall/name_table.hpp"
+#include "footfall/stability/com_rule.hpp"
 
 namespace footfall::cli {
 
@@ -23,9 +27,9 @@ std::vector<OptionSpec> sample_option_specs(const std::string& default_cell) {
 
 std::vector<OptionSpec> model_option_specs(const std::string& default_com) {
   std::vector<OptionSpec> specs{
-      {"robot", "NAME", "robot preset: small, medium or large", ""},
-      {"grid", "NAME", "action grid: seed70, seed70-zero or nav144", ""},
-      {"com", "RULE", "COM shift rule: fixed, centroid, incentre or refine", default_com},
+      {"robot", "NAME", "robot preset: " + join_names(robot_preset_names()), ""},
+      {"grid", "NAME", "action grid: " + join_names(action_grid_names()), ""},
+      {"com", "RULE", "COM shift rule: " + join_names(com_rule_names()), default_com},
       {"terrain", "FILE",
        "walk on this terrain (.bt, .ot, or an IHMC height map .json) instead of flat ground", ""},
       {"start", "X,Y,YAW", "start pose on the terrain [m, m, rad]", ""},

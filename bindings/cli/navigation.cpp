@@ -104,8 +104,8 @@ int compare_scorers(const CompareOptions& o, bool quiet, const std::string& json
   const auto weights = std::make_shared<const WeightsFile>(load_weights(o.weights_path));
   const RobotModel robot;
   std::vector<std::pair<std::string, std::shared_ptr<const Scorer>>> scorers;
-  for (const char* name : {"learned", "hand", "zero", "random"})
-    scorers.emplace_back(name, make_scorer(name, weights, robot));
+  for (std::string_view name : scorer_kind_names())
+    scorers.emplace_back(name, make_scorer(scorer_kind_from_string(name), weights, robot));
   struct Case {
     terrain::TerrainKind kind;
     double difficulty;

@@ -10,6 +10,7 @@
 #include "footfall/error.hpp"
 #include "footfall/io/atomic_file.hpp"
 #include "footfall/learning/weights_io.hpp"
+#include "footfall/name_table.hpp"
 #include "footfall/planners/footstep_planner.hpp"
 #include "footfall/planners/plan_drawing.hpp"
 #include "footfall/terrain/terrain.hpp"
@@ -34,14 +35,16 @@ Args plan_args() {
       {"start", "X,Y,YAW", "start pose [m, m, rad]", ""},
       {"goal", "X,Y", "goal position [m]", ""},
       {"tolerance", "M", "goal tolerance: the COM within this of the goal [m]", "0.15"},
-      {"scorer", "NAME", "learned (needs --weights), hand, zero or random", "hand"},
+      {"scorer", "NAME", join_names(scorer_kind_names()) + " (learned needs --weights)",
+       std::string(to_string(ScorerKind::kHand))},
       {"weights", "FILE",
        "learned weights (default: data/weights/navigation.json, from footfall train --preset "
        "navigation)",
        ""},
-      {"robot", "NAME", "robot preset: small, medium or large", "small"},
-      {"com", "RULE", "COM shift rule: fixed, centroid, incentre or refine", "incentre"},
-      {"grid", "NAME", "action grid: nav144 (turns), seed70 or seed70-zero", "nav144"},
+      {"robot", "NAME", "robot preset: " + join_names(robot_preset_names()), "small"},
+      {"com", "RULE", "COM shift rule: " + join_names(com_rule_names()), "incentre"},
+      {"grid", "NAME", "action grid: " + join_names(action_grid_names()) + " (nav144 turns)",
+       "nav144"},
       {"steps", "N", "step budget", "2000"},
       {"time", "S", "time budget [s]", "10"},
       {"body-planner", "NAME",
@@ -50,8 +53,9 @@ Args plan_args() {
        "dead-end check: the chosen step must leave N more stable steps (0 = the scorer alone)",
        "2"},
       {"search", "NAME",
-       "how footsteps are chosen: greedy (the report: the scorer alone), lookahead (with the "
-       "dead-end check) or astar (anytime weighted A* in receding windows)",
+       "how footsteps are chosen: " + join_names(planners::footstep_search_names()) +
+           " (greedy: the report's, the scorer alone; lookahead: with the dead-end check; "
+           "astar: anytime weighted A* in receding windows)",
        "lookahead"},
       {"seed", "S", "seed of the body path and tie-breaks", "1"},
       {"out", "FILE", "write the plan here (JSON)", ""},
@@ -113,9 +117,9 @@ int plan_command(std::span<char* const> argv) {
   q.seed = a.seed("seed");
   for (const char* o : {"out", "png", "svg"})  // before planning, not after
     if (a.given(o)) io::check_output_file(a.str(o), std::string("option '--") + o + "'");
-  const std::string scorer = a.str("scorer");
+  const ScorerKind scorer = scorer_kind_from_string(a.str("scorer"));
   std::shared_ptr<const WeightsFile> weights;
-  if (a.given("weights") || scorer == "learned")
+  if (a.given("weights") || scorer == ScorerKind::kLearned)
     weights = std::make_shared<const WeightsFile>(
         load_weights(a.given("weights") ? a.str("weights") : default_weights_path()));
   q.scorer = make_scorer(scorer, weights, q.robot);
@@ -125,8 +129,8 @@ int plan_command(std::span<char* const> argv) {
   q.map = map;
   const planners::PlanResult plan = planners::FootstepPlanner().plan(q);
   std::printf("%s: %s, %d steps, %.2f m to the goal, body path %.2f m, %.3f s (%s)\n",
-              std::string(to_string(plan.status)).c_str(), scorer.c_str(), plan.steps,
-              plan.distance_to_goal_m, plan.path_length_m, plan.timings.total_s,
+              std::string(to_string(plan.status)).c_str(), std::string(to_string(scorer)).c_str(),
+              plan.steps, plan.distance_to_goal_m, plan.path_length_m, plan.timings.total_s,
               plan.message.c_str());
   if (a.given("out")) planners::save_plan(a.str("out"), plan, q);
   if (a.given("png"))

@@ -10,6 +10,7 @@
 #include "footfall/error.hpp"
 #include "footfall/io/atomic_file.hpp"
 #include "footfall/io/image.hpp"
+#include "footfall/name_table.hpp"
 #include "footfall/terrain/generators.hpp"
 #include "footfall/terrain/heightmap.hpp"
 #include "footfall/terrain/terrain.hpp"
@@ -123,10 +124,7 @@ void write_cells_csv(const std::string& path, const FootholdMap& map) {
 
 int gen(std::span<char* const> argv) {
   std::vector<OptionSpec> specs{
-      {"kind", "K",
-       "flat, slope, rough, stairs_up, stairs_down, stepping_stones, gaps, blocks, pyramid, "
-       "risers, platforms, cinder_blocks, corridor, wall or wide_gap",
-       "flat"},
+      {"kind", "K", join_names(terrain::terrain_kind_names()), "flat"},
       {"difficulty", "D", "0 (easiest) to 1 (hardest)", "0.3"},
       {"seed", "S", "random seed", "1"},
       {"length", "M", "length along x [m]", "6"},

@@ -8,8 +8,12 @@
 #include "commands.hpp"
 #include "footfall/error.hpp"
 #include "footfall/io/atomic_file.hpp"
+#include "footfall/learning/feature_scaling.hpp"
+#include "footfall/learning/features.hpp"
 #include "footfall/learning/report_experiment.hpp"
+#include "footfall/learning/td0.hpp"
 #include "footfall/learning/weights_io.hpp"
+#include "footfall/name_table.hpp"
 #include "interrupt.hpp"
 #include "model_options.hpp"
 #include "navigation.hpp"
@@ -38,9 +42,9 @@ Args train_args() {
       {"transitions", "N", "stop after N transitions in all (0: no limit)", "0"},
       {"step-cap", "N", "longest episode and evaluation walk, in steps", "1000"},
       {"seed", "S", "random seed (exploration and tie-breaks)", "1"},
-      {"features", "NAME", "feature set: seed35, seed23 or terrain39", "seed35"},
-      {"scaling", "MODE", "feature scaling: scaled or raw", "scaled"},
-      {"update", "RULE", "TD(0) update: correct or seed-literal", "correct"},
+      {"features", "NAME", "feature set: " + join_names(feature_set_names()), "seed35"},
+      {"scaling", "MODE", "feature scaling: " + join_names(scaling_names()), "scaled"},
+      {"update", "RULE", "TD(0) update: " + join_names(update_rule_names()), "correct"},
       {"target", "MODE", "greedy target: afterstate (r + gamma V(s')) or value-only (V(s'))",
        "afterstate"},
       {"alpha", "A", "learning rate", "0.05"},

@@ -10,6 +10,7 @@
 #include "footfall/io/atomic_file.hpp"
 #include "footfall/learning/walker.hpp"
 #include "footfall/learning/weights_io.hpp"
+#include "footfall/name_table.hpp"
 #include "model_options.hpp"
 
 namespace footfall::cli {
@@ -20,7 +21,9 @@ Args walk_args() {
   std::vector<OptionSpec> specs{
       {"weights", "FILE",
        "learned weights (from footfall train --out); needed for --scorer learned", ""},
-      {"scorer", "NAME", "learned, zero (reward only), hand (hand-tuned) or random", "learned"},
+      {"scorer", "NAME",
+       join_names(scorer_kind_names()) + " (zero: the reward only; hand: hand-tuned)",
+       std::string(to_string(ScorerKind::kLearned))},
       {"steps", "N", "step budget of the walk", "1000"},
       {"seed", "S", "tie-break seed", "1"},
       {"json", "FILE", "write steps, falls, min_margin, mean_margin here (JSON)", ""},
@@ -57,19 +60,19 @@ int walk_command(std::span<char* const> argv) {
     std::cout << a.help();
     return 0;
   }
-  const std::string scorer_name = a.str("scorer");
+  const ScorerKind kind = scorer_kind_from_string(a.str("scorer"));
+  const std::string scorer_name(to_string(kind));
   std::shared_ptr<const WeightsFile> weights;
   if (a.given("weights"))
     weights = std::make_shared<const WeightsFile>(load_weights(a.str("weights")));
-  if (scorer_name == "learned" && !weights)
-    throw Error("footfall walk --scorer learned needs --weights FILE");
+  if (kind == ScorerKind::kLearned && !weights)
+    throw Error("footfall walk --scorer " + scorer_name + " needs --weights FILE");
   const ComRule rule = a.given("com") ? com_rule_from_string(a.str("com"))
                        : weights      ? weights->com_rule
                                       : ComRule::kIncentre;
   const StepModel model =
       make_model(a, rule, weights ? &weights->robot : nullptr, weights ? &weights->grid : nullptr);
-  const std::shared_ptr<const Scorer> scorer =
-      make_scorer(scorer_name, weights, model.config().robot);
+  const std::shared_ptr<const Scorer> scorer = make_scorer(kind, weights, model.config().robot);
   const WalkResult w =
       walk(model, *scorer,
            WalkOptions{.max_steps = static_cast<int>(a.integer("steps", 0, 100'000'000)),

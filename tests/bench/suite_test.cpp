@@ -65,7 +65,7 @@ TEST(Suite, ExpandsGeneratorsPairsAndScorers) {
   EXPECT_NE(s.terrains[0].pairs[0].start.y(), s.terrains[1].pairs[0].start.y());
   EXPECT_EQ(s.run_count(), 2U * 2U * 3U);
   EXPECT_EQ(s.scorers[2].label, "rand");
-  EXPECT_EQ(s.scorers[2].type, "random");
+  EXPECT_EQ(s.scorers[2].kind, ScorerKind::kRandom);
 }
 
 TEST(Suite, TheShippedSuitesLoad) {

@@ -4,8 +4,11 @@
 
 #include <cmath>
 #include <memory>
+#include <string>
 
+#include "footfall/error.hpp"
 #include "footfall/learning/policy.hpp"
+#include "footfall/learning/weights_io.hpp"
 #include "test_support.hpp"
 
 namespace footfall {
@@ -98,6 +101,71 @@ TEST(Scorers, HandTunedPrefersTheWiderMargin) {
   ASSERT_NE(t1.next.support.margin_m, t2.next.support.margin_m);
   EXPECT_EQ(hand.score(s, t1) > hand.score(s, t2),
             t1.next.support.margin_m > t2.next.support.margin_m);
+}
+
+TEST(ScorerKinds, EveryKindRoundTripsThroughItsName) {
+  const auto names = scorer_kind_names();
+  ASSERT_EQ(names.size(), 4U);
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const auto kind = static_cast<ScorerKind>(k);
+    EXPECT_EQ(to_string(kind), names[k]);
+    EXPECT_EQ(scorer_kind_from_string(names[k]), kind) << names[k];
+  }
+}
+
+TEST(ScorerKinds, AnUnknownNameListsEveryName) {
+  std::string message;
+  try {
+    (void)scorer_kind_from_string("oracle");
+  } catch (const Error& e) {
+    message = e.what();
+  }
+  EXPECT_NE(message.find("unknown scorer 'oracle'"), std::string::npos) << message;
+  const std::size_t expected = message.find("(expected ");
+  ASSERT_NE(expected, std::string::npos) << message;
+  for (std::string_view name : scorer_kind_names())
+    EXPECT_NE(message.find(std::string(name), expected), std::string::npos) << name;
+}
+
+TEST(ScorerKinds, TheFactoryMakesTheScorerOfEachKind) {
+  const StepModel model = flat_model(ComRule::kIncentre);
+  const RobotModel& robot = model.config().robot;
+  ValueFunction value = ValueFunction::zero(FeatureSet::kSeed35, Scaling::kScaled, robot);
+  value.weights().setLinSpaced(35, -1.0, 1.0);
+  TrainOptions training;
+  training.gamma = 0.9;
+  const auto weights = std::make_shared<const WeightsFile>(WeightsFile{
+      value, robot, model.config().grid, ComRule::kIncentre, training, 0, false, RewardOptions{}});
+  for (std::string_view name : scorer_kind_names()) {
+    const ScorerKind kind = scorer_kind_from_string(name);
+    const auto scorer = make_scorer(kind, weights, robot);
+    ASSERT_NE(scorer, nullptr) << name;
+    EXPECT_EQ(scorer->name(), name);
+  }
+  EXPECT_NE(
+      dynamic_cast<const HandTunedScorer*>(make_scorer(ScorerKind::kHand, nullptr, robot).get()),
+      nullptr);
+  EXPECT_NE(dynamic_cast<const ZeroScorer*>(make_scorer(ScorerKind::kZero, nullptr, robot).get()),
+            nullptr);
+  EXPECT_NE(
+      dynamic_cast<const RandomScorer*>(make_scorer(ScorerKind::kRandom, nullptr, robot).get()),
+      nullptr);
+  // The learned one scores as the weights' own learned scorer, and needs them.
+  const auto learned = make_scorer(ScorerKind::kLearned, weights, robot);
+  const LearnedScorer reference = learned_scorer(*weights);
+  const HandTunedScorer hand(robot);
+  const auto made_hand = make_scorer(ScorerKind::kHand, nullptr, robot);
+  const State s = model.start().next;
+  Transition t;
+  int compared = 0;
+  for (int a = 0; a < model.action_count(); ++a) {
+    if (model.step(s, a, t) == StepOutcome::kInfeasible) continue;
+    EXPECT_EQ(learned->score(s, t), reference.score(s, t)) << a;
+    EXPECT_EQ(made_hand->score(s, t), hand.score(s, t)) << a;
+    ++compared;
+  }
+  EXPECT_GT(compared, 0);
+  EXPECT_THROW((void)make_scorer(ScorerKind::kLearned, nullptr, robot), Error);
 }
 
 }  // namespace

@@ -241,7 +241,7 @@ TEST(FootstepPlanner, ANoReachableFootholdMessageCountsWhyEachActionIsMasked) {
   // The random scorer without the dead-end check walks into such a stance;
   // find one among a few seeds (deterministic: the same seed, the same plan).
   const auto m = map();
-  const auto random = make_scorer("random", nullptr, RobotModel{});
+  const auto random = make_scorer(ScorerKind::kRandom, nullptr, RobotModel{});
   std::string message;
   for (std::uint64_t seed = 1; seed <= 40 && message.empty(); ++seed) {
     PlanRequest q = request(m, {1.0, 0.0, 0.0}, {6.0, 1.0});

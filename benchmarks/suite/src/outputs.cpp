@@ -467,7 +467,7 @@ std::string ompl_log(const SuiteInfo& s, const std::vector<RunRow>& rows, double
       if (name == sc.label || name.rfind(sc.label + "_", 0) == 0) spec = &sc;
     o << name << "\n";
     o << "2 common properties\n";
-    o << "scorer.type = " << (spec ? spec->type : "") << "\n";
+    o << "scorer.type = " << (spec ? to_string(spec->kind) : "") << "\n";
     o << "scorer.weights = "
       << (spec && !spec->weights_path.empty() ? fs::path(spec->weights_path).filename().string()
                                               : "none")
@@ -566,7 +566,8 @@ json info_json(const SuiteInfo& s, const Shard& shard, int threads, double secon
                std::size_t rows, const std::vector<std::string>& pictures, bool complete) {
   json scorers = json::array();
   for (const ScorerSpec& k : s.scorers)
-    scorers.push_back({{"name", k.label}, {"type", k.type}, {"weights", k.weights_path}});
+    scorers.push_back(
+        {{"name", k.label}, {"type", std::string(to_string(k.kind))}, {"weights", k.weights_path}});
   json com = json::array();
   for (ComRule c : s.com_rules) com.push_back(std::string(to_string(c)));
   json inputs = json::object();
@@ -973,7 +974,8 @@ void merge_outputs(const std::vector<std::string>& dirs, const std::string& out_
         s.path = j.at("suite_file").get<std::string>();
         s.text = text;
         for (const auto& k : j.at("scorers"))
-          s.scorers.push_back({k.at("name").get<std::string>(), k.at("type").get<std::string>(),
+          s.scorers.push_back({k.at("name").get<std::string>(),
+                               scorer_kind_from_string(k.at("type").get<std::string>()),
                                k.at("weights").get<std::string>()});
         if (!j.at("compare").is_null())
           s.compare = std::make_pair(j.at("compare")[0].get<std::string>(),

@@ -237,26 +237,33 @@ planners::FootstepSearchKind search_kind(const Where& w, const json& j, const st
   }
 }
 
+ScorerKind scorer_kind(const Where& w, const std::string& name, const std::string& field) {
+  try {
+    return scorer_kind_from_string(name);
+  } catch (const Error& e) {
+    w.fail(field, e.what());
+  }
+}
+
 ScorerSpec scorer_spec(const Where& w, const json& j, const std::string& field,
                        const std::string& base_dir) {
   ScorerSpec s;
+  std::string type;
   if (j.is_string()) {
-    s.label = s.type = j.get<std::string>();
+    s.label = type = j.get<std::string>();
   } else {
     known_keys(w, j, kScorerKeys, field);
     s.label = string(w, member(w, j, field, "name"), field + ".name");
-    s.type = j.contains("type") ? string(w, j.at("type"), field + ".type") : s.label;
+    type = j.contains("type") ? string(w, j.at("type"), field + ".type") : s.label;
     if (j.contains("weights"))
       s.weights_path = resolve(base_dir, string(w, j.at("weights"), field + ".weights"));
     if (j.contains("search")) s.search = search_kind(w, j.at("search"), field + ".search");
   }
   check_name(w, field + ".name", s.label);
-  if (s.type != "learned" && s.type != "hand" && s.type != "zero" && s.type != "random")
-    w.fail(field + ".type",
-           "unknown scorer type '" + s.type + "' (expected learned, hand, zero or random)");
-  if (s.type == "learned" && s.weights_path.empty())
-    w.fail(field, "a learned scorer needs 'weights'");
-  if (s.type != "learned" && !s.weights_path.empty())
+  s.kind = scorer_kind(w, type, field + ".type");
+  const bool learned = s.kind == ScorerKind::kLearned;
+  if (learned && s.weights_path.empty()) w.fail(field, "a learned scorer needs 'weights'");
+  if (!learned && !s.weights_path.empty())
     w.fail(field + ".weights", "only a learned scorer takes weights");
   return s;
 }
@@ -800,13 +807,14 @@ BenchResult run_suite(const Suite& s, const BenchOptions& o) {
   // built per terrain below.
   std::vector<std::shared_ptr<const Scorer>> scorers;
   for (const ScorerSpec& spec : s.scorers)
-    scorers.push_back(spec.type == "hand" ? nullptr
-                                          : make_scorer(spec.type,
-                                                        spec.type == "learned"
-                                                            ? std::make_shared<const WeightsFile>(
-                                                                  load_weights(spec.weights_path))
-                                                            : nullptr,
-                                                        RobotModel{}));
+    scorers.push_back(
+        spec.kind == ScorerKind::kHand
+            ? nullptr
+            : make_scorer(spec.kind,
+                          spec.kind == ScorerKind::kLearned
+                              ? std::make_shared<const WeightsFile>(load_weights(spec.weights_path))
+                              : nullptr,
+                          RobotModel{}));
 
   // Terrains this shard still needs, read and sampled once, in parallel.
   std::vector<char> needed(s.terrains.size(), 0);
@@ -821,7 +829,7 @@ BenchResult run_suite(const Suite& s, const BenchOptions& o) {
     if (stopped()) return;
     const std::size_t t = to_load[i];
     robots[t] = robot_preset(s.terrains[t].robot);
-    hand[t] = make_scorer("hand", nullptr, robots[t]);
+    hand[t] = make_scorer(ScorerKind::kHand, nullptr, robots[t]);
     try {
       maps[t] = load_map(s.terrains[t], robots[t].grid_cell_m);
     } catch (const Error& e) {

@@ -10,6 +10,7 @@
 #include "footfall/learning/trainer.hpp"
 #include "footfall/learning/walker.hpp"
 #include "footfall/learning/weights_io.hpp"
+#include "footfall/name_table.hpp"
 
 namespace footfall::python {
 
@@ -100,7 +101,7 @@ void define_learning(py::module_& m) {
          const RobotModel& robot, std::uint64_t seed) {
         const StepModel model =
             walk_model(map, weights ? weights->robot : robot, com, "seed70", start, goal);
-        const auto s = make_scorer(scorer, weights, model.config().robot);
+        const auto s = make_scorer(scorer_kind_from_string(scorer), weights, model.config().robot);
         WalkResult w;
         {
           py::gil_scoped_release release;
@@ -114,12 +115,16 @@ void define_learning(py::module_& m) {
         d["mean_margin"] = w.mean_margin_m;
         return d;
       },
-      py::arg("map") = nullptr, py::arg("scorer") = "hand", py::arg("weights") = nullptr,
-      py::arg("start") = Eigen::Vector2d(0.4, 0.0), py::arg("goal") = Eigen::Vector2d(5.6, 0.0),
-      py::arg("max_steps") = 1000, py::arg("com") = "incentre", py::arg("robot") = RobotModel{},
-      py::arg("seed") = 1,
-      "A greedy walk with a scorer ('learned' with weights, 'hand', 'zero', 'random'); returns "
-      "steps, end ('cap', 'fall', 'stuck', 'goal'), progress and margins.");
+      py::arg("map") = nullptr, py::arg("scorer") = std::string(to_string(ScorerKind::kHand)),
+      py::arg("weights") = nullptr, py::arg("start") = Eigen::Vector2d(0.4, 0.0),
+      py::arg("goal") = Eigen::Vector2d(5.6, 0.0), py::arg("max_steps") = 1000,
+      py::arg("com") = "incentre", py::arg("robot") = RobotModel{}, py::arg("seed") = 1,
+      ("A greedy walk with a scorer (" + join_names(scorer_kind_names()) +
+       "; learned needs weights); returns steps, end ('cap', 'fall', 'stuck', 'goal'), progress "
+       "and margins.")
+          .c_str());
+  m.attr("scorer_names") =
+      py::cast(std::vector<std::string>(scorer_kind_names().begin(), scorer_kind_names().end()));
 
   m.def(
       "features",

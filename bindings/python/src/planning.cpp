@@ -8,6 +8,7 @@
 
 #include "bindings.hpp"
 #include "footfall/learning/weights_io.hpp"
+#include "footfall/name_table.hpp"
 #include "footfall/planners/footstep_planner.hpp"
 
 namespace footfall::python {
@@ -20,7 +21,7 @@ struct PyPlanRequest {
   Eigen::Vector3d start{Eigen::Vector3d::Zero()};
   Eigen::Vector2d goal{Eigen::Vector2d::Zero()};
   double goal_tolerance{0.15};
-  std::string scorer{"hand"};
+  std::string scorer{to_string(ScorerKind::kHand)};
   std::shared_ptr<const WeightsFile> weights;
   RobotModel robot{};
   std::string com{"incentre"};
@@ -39,7 +40,7 @@ struct PyPlanRequest {
     q.goal_tolerance_m = goal_tolerance;
     q.robot = robot;
     q.com_rule = com_rule_from_string(com);
-    q.scorer = make_scorer(scorer, weights, robot);
+    q.scorer = make_scorer(scorer_kind_from_string(scorer), weights, robot);
     q.max_steps = max_steps;
     q.max_time_s = max_time;
     q.lookahead_steps = lookahead_steps;
@@ -103,7 +104,8 @@ void define_planning(py::module_& m) {
       .def_readwrite("start", &PyPlanRequest::start, "(x, y, yaw) [m, m, rad]")
       .def_readwrite("goal", &PyPlanRequest::goal, "(x, y) [m]")
       .def_readwrite("goal_tolerance", &PyPlanRequest::goal_tolerance)
-      .def_readwrite("scorer", &PyPlanRequest::scorer, "'learned', 'hand', 'zero' or 'random'")
+      .def_readwrite("scorer", &PyPlanRequest::scorer,
+                     ("one of footfall.scorer_names: " + join_names(scorer_kind_names())).c_str())
       .def_readwrite("weights", &PyPlanRequest::weights, "Weights for the learned scorer")
       .def_readwrite("robot", &PyPlanRequest::robot)
       .def_readwrite("com", &PyPlanRequest::com)
@@ -114,8 +116,10 @@ void define_planning(py::module_& m) {
       .def_readwrite("body_planner", &PyPlanRequest::body_planner,
                      "'rrt_connect', 'rrt_star', 'bit_star' or 'prm_star'")
       .def_readwrite("search", &PyPlanRequest::search,
-                     "greedy (the scorer alone), lookahead (with the dead-end check) or astar "
-                     "(anytime weighted A* in receding windows)")
+                     (join_names(planners::footstep_search_names()) +
+                      " (greedy: the scorer alone; lookahead: with the dead-end check; astar: "
+                      "anytime weighted A* in receding windows)")
+                         .c_str())
       .def_readwrite("seed", &PyPlanRequest::seed)
       .def("__repr__", [](const PyPlanRequest& q) {
         return "PlanRequest(start=(" + std::to_string(q.start.x()) + ", " +

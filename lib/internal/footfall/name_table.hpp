@@ -12,6 +12,18 @@
 
 namespace footfall {
 
+/// The names joined for messages and help texts: "a, b or c" (`last` before
+/// the last one).
+inline std::string join_names(std::span<const std::string_view> names,
+                              std::string_view last = " or ") {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) out += i + 1 == names.size() ? last : std::string_view(", ");
+    out += names[i];
+  }
+  return out;
+}
+
 /// Names of the enumerators 0..N−1 of E, in order; `what` names the kind in errors.
 template <typename E, std::size_t N>
 struct NameTable {
@@ -24,9 +36,7 @@ struct NameTable {
   E parse(std::string_view name) const {
     for (std::size_t i = 0; i < N; ++i)
       if (names[i] == name) return static_cast<E>(i);
-    std::string expected;
-    for (std::size_t i = 0; i < N; ++i)
-      expected += std::string(i == 0 ? "" : (i + 1 == N ? " or " : ", ")) + std::string(names[i]);
+    const std::string expected = join_names(names);
     throw Error("unknown " + std::string(what) + " '" + std::string(name) + "' (expected " +
                 expected + ")");
   }

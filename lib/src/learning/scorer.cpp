@@ -6,12 +6,53 @@
 #include <string>
 
 #include "footfall/error.hpp"
+#include "footfall/learning/weights_io.hpp"
 #include "footfall/name_table.hpp"
 
 namespace footfall {
 
 namespace {
 constexpr NameTable<PolicyTarget, 2> kTargets{"policy target", {"afterstate", "value-only"}};
+constexpr NameTable<ScorerKind, 4> kScorerKinds{"scorer", {"learned", "hand", "zero", "random"}};
+
+/// The learned scorer holding its weights.
+class OwningLearnedScorer final : public Scorer {
+ public:
+  explicit OwningLearnedScorer(std::shared_ptr<const WeightsFile> w)
+      : weights_(std::move(w)), inner_(learned_scorer(*weights_)) {}
+
+ protected:
+  double do_score(const State& from, const Transition& t) const override {
+    return inner_.score(from, t);
+  }
+  std::string_view do_name() const override { return inner_.name(); }
+
+ private:
+  std::shared_ptr<const WeightsFile> weights_;
+  LearnedScorer inner_;
+};
+
+}  // namespace
+
+std::string_view to_string(ScorerKind kind) { return kScorerKinds.name(kind); }
+ScorerKind scorer_kind_from_string(std::string_view name) { return kScorerKinds.parse(name); }
+std::span<const std::string_view> scorer_kind_names() { return kScorerKinds.all(); }
+
+std::shared_ptr<const Scorer> make_scorer(ScorerKind kind,
+                                          std::shared_ptr<const WeightsFile> weights,
+                                          const RobotModel& robot) {
+  switch (kind) {
+    case ScorerKind::kLearned:
+      if (!weights) throw Error("scorer '" + std::string(to_string(kind)) + "' needs weights");
+      return std::make_shared<OwningLearnedScorer>(std::move(weights));
+    case ScorerKind::kHand:
+      return std::make_shared<HandTunedScorer>(robot);
+    case ScorerKind::kZero:
+      return std::make_shared<ZeroScorer>();
+    case ScorerKind::kRandom:
+      return std::make_shared<RandomScorer>();
+  }
+  throw Error("make_scorer: not a scorer kind");
 }
 
 std::string_view to_string(PolicyTarget target) { return kTargets.name(target); }

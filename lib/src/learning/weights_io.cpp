@@ -241,41 +241,6 @@ LearnedScorer learned_scorer(const WeightsFile& w) {
   return LearnedScorer(w.value, w.training.gamma, w.training.target, w.reward.fall_reward);
 }
 
-namespace {
-
-/// The learned scorer holding its weights.
-class OwningLearnedScorer final : public Scorer {
- public:
-  explicit OwningLearnedScorer(std::shared_ptr<const WeightsFile> w)
-      : weights_(std::move(w)), inner_(learned_scorer(*weights_)) {}
-
- protected:
-  double do_score(const State& from, const Transition& t) const override {
-    return inner_.score(from, t);
-  }
-  std::string_view do_name() const override { return "learned"; }
-
- private:
-  std::shared_ptr<const WeightsFile> weights_;
-  LearnedScorer inner_;
-};
-
-}  // namespace
-
-std::shared_ptr<const Scorer> make_scorer(std::string_view name,
-                                          std::shared_ptr<const WeightsFile> weights,
-                                          const RobotModel& robot) {
-  if (name == "learned") {
-    if (!weights) throw Error("scorer 'learned' needs weights");
-    return std::make_shared<OwningLearnedScorer>(std::move(weights));
-  }
-  if (name == "hand") return std::make_shared<HandTunedScorer>(robot);
-  if (name == "zero") return std::make_shared<ZeroScorer>();
-  if (name == "random") return std::make_shared<RandomScorer>();
-  throw Error("unknown scorer '" + std::string(name) +
-              "' (expected learned, hand, zero or random)");
-}
-
 void save_weights(const std::string& path, const WeightsFile& w) {
   io::write_file_atomic(path, weights_to_json(w));
 }

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "footfall/error.hpp"
+#include "footfall/name_table.hpp"
 
 namespace footfall {
 
@@ -83,11 +84,8 @@ RobotModel robot_preset(std::string_view name) {
   if (name == "small") return RobotModel{};
   if (name == "medium") return medium_preset();
   if (name == "large") return large_preset();
-  std::string expected;
-  for (std::size_t k = 0; k < kPresetNames.size(); ++k)
-    expected += std::string(k == 0 ? "" : (k + 1 == kPresetNames.size() ? " or " : ", ")) +
-                std::string(kPresetNames[k]);
-  throw Error("unknown robot preset '" + std::string(name) + "' (expected " + expected + ")");
+  throw Error("unknown robot preset '" + std::string(name) + "' (expected " +
+              join_names(kPresetNames) + ")");
 }
 
 std::span<const std::string_view> robot_preset_names() { return kPresetNames; }

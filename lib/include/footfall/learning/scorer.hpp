@@ -4,6 +4,7 @@
 /// and floors (reward only, random). Public functions are non-virtual; the
 /// hooks are protected.
 
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <string_view>
@@ -13,13 +14,30 @@
 
 namespace footfall {
 
+struct WeightsFile;
+
+/// The scorers footfall builds by name: the CLI's --scorer, a suite's scorer
+/// type, Python's `scorer=`. A new scorer is one enumerator, its name in the
+/// table (scorer.cpp) and its case in make_scorer.
+enum class ScorerKind : std::uint8_t {
+  kLearned,  ///< the TD(0)-learned value (needs weights)
+  kHand,     ///< the hand-tuned footstep cost
+  kZero,     ///< the immediate reward only
+  kRandom,   ///< every feasible action alike: the seeded tie-break picks
+};
+std::string_view to_string(ScorerKind kind);
+/// @throws Error "unknown scorer '<name>' (expected …)", listing every name.
+ScorerKind scorer_kind_from_string(std::string_view name);
+/// The names of the scorer kinds, in enum order.
+std::span<const std::string_view> scorer_kind_names();
+
 /// Ranks the afterstates of the feasible actions from one state.
 class Scorer {
  public:
   virtual ~Scorer() = default;
   /// Higher is better. `from` is the state before the step, `t` one feasible action's result.
   double score(const State& from, const Transition& t) const { return do_score(from, t); }
-  /// The scorer's name as used on the command line ("learned", "hand", ...).
+  /// The scorer's name as used on the command line (scorer_kind_names()).
   std::string_view name() const { return do_name(); }
 
  protected:
@@ -49,7 +67,7 @@ class LearnedScorer final : public Scorer {
 
  protected:
   double do_score(const State& from, const Transition& t) const override;
-  std::string_view do_name() const override { return "learned"; }
+  std::string_view do_name() const override { return to_string(ScorerKind::kLearned); }
 
  private:
   const ValueFunction& value_;
@@ -62,7 +80,7 @@ class LearnedScorer final : public Scorer {
 class ZeroScorer final : public Scorer {
  protected:
   double do_score(const State& from, const Transition& t) const override;
-  std::string_view do_name() const override { return "zero"; }
+  std::string_view do_name() const override { return to_string(ScorerKind::kZero); }
 };
 
 /// The weights of the hand-tuned footstep cost (higher score is better).
@@ -83,7 +101,7 @@ class HandTunedScorer final : public Scorer {
 
  protected:
   double do_score(const State& from, const Transition& t) const override;
-  std::string_view do_name() const override { return "hand"; }
+  std::string_view do_name() const override { return to_string(ScorerKind::kHand); }
 
  private:
   RobotModel robot_;
@@ -95,7 +113,14 @@ class HandTunedScorer final : public Scorer {
 class RandomScorer final : public Scorer {
  protected:
   double do_score(const State&, const Transition&) const override { return 0.0; }
-  std::string_view do_name() const override { return "random"; }
+  std::string_view do_name() const override { return to_string(ScorerKind::kRandom); }
 };
+
+/// The one scorer factory. kLearned holds `weights` (shared, so the scorer
+/// stays valid when the caller lets them go); kHand is tuned for `robot`.
+/// @throws Error for kLearned without weights.
+[[nodiscard]] std::shared_ptr<const Scorer> make_scorer(ScorerKind kind,
+                                                        std::shared_ptr<const WeightsFile> weights,
+                                                        const RobotModel& robot);
 
 }  // namespace footfall

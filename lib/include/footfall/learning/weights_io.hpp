@@ -41,13 +41,6 @@ struct WeightsFile {
 /// fall reward as the value floor. Holds a reference: `w` must outlive it.
 LearnedScorer learned_scorer(const WeightsFile& w);
 
-/// A scorer by name: "learned" (its weights shared, so it stays valid when
-/// the caller lets them go), "hand" (for `robot`), "zero" or "random".
-/// @throws Error for an unknown name, or "learned" without weights.
-std::shared_ptr<const Scorer> make_scorer(std::string_view name,
-                                          std::shared_ptr<const WeightsFile> weights,
-                                          const RobotModel& robot);
-
 /// The format's name and version, written into every file.
 inline constexpr std::string_view kWeightsFormat = "footfall.weights";
 inline constexpr int kWeightsVersion = 1;

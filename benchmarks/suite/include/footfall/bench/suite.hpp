@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "footfall/learning/scorer.hpp"
 #include "footfall/planners/footstep_planner.hpp"
 #include "footfall/terrain/generators.hpp"
 #include "footfall/terrain/terrain.hpp"
@@ -24,8 +25,8 @@ namespace footfall::bench {
 /// the "planner" in OMPL's log; `type` is learned, hand, zero or random.
 struct ScorerSpec {
   std::string label;
-  std::string type;
-  std::string weights_path;  ///< learned only; resolved against the suite's folder
+  ScorerKind kind{ScorerKind::kHand};  ///< "type" in the suite (the label when not given)
+  std::string weights_path;            ///< learned only; resolved against the suite's folder
   /// This scorer's footstep search, when not the suite's.
   std::optional<planners::FootstepSearchKind> search{};
 };
