@@ -12,8 +12,12 @@ add_library(footfall_bench SHARED
 add_library(footfall::bench ALIAS footfall_bench)
 set_target_properties(footfall_bench PROPERTIES OUTPUT_NAME footfall_bench
                       VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+# suite/internal/ holds what footfall's own targets share but users should
+# not build on (the runs.csv column table): seen inside this build only,
+# never installed.
 target_include_directories(footfall_bench PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/suite/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/suite/internal>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # footfall::core's private JSON helpers (io/json_fields.hpp: typed fields and
 # the unknown-key check every JSON reader shares); not installed.

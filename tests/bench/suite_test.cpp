@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "footfall/bench/outputs.hpp"
+#include "footfall/bench/run_columns.hpp"
 #include "footfall/bench/stats.hpp"
 #include "footfall/model/robot_model.hpp"
 #include "test_support.hpp"
@@ -551,6 +552,43 @@ TEST(Bench, SummaryHasTheTablesAndTheOmplLogItsPlanners) {
   EXPECT_NE(log.find("\n3 planners\nhand\n"), std::string::npos);
   EXPECT_NE(log.find("\n4 runs\n"), std::string::npos);  // 2 terrains × 2 pairs per scorer
   EXPECT_NE(log.find("status|success|fell|stuck|"), std::string::npos);
+}
+
+TEST(Bench, TheOmplLogsPropertiesAreTheColumnTables) {
+  const Suite s = parse_suite(tiny_suite(), "", "tiny");
+  const BenchResult r = run_suite(s, {.threads = 2, .pictures = false});
+  const std::string log = ompl_log(SuiteInfo::of(s), r.rows, r.seconds);
+  // What the table says the log holds: each column with an OMPL property, then "solved".
+  std::vector<std::string> expected;
+  for (const Column& c : run_columns())
+    if (!c.ompl.name.empty())
+      expected.push_back(std::string(c.ompl.name) + " " + std::string(c.ompl.type));
+  expected.emplace_back("solved BOOLEAN");
+  // What the log holds, for the first planner.
+  std::istringstream in(log);
+  std::string line;
+  while (std::getline(in, line) && line.find(" properties for each run") == std::string::npos) {
+  }
+  ASSERT_EQ(line, std::to_string(expected.size()) + " properties for each run");
+  std::vector<std::string> listed;
+  for (std::size_t k = 0; k < expected.size() && std::getline(in, line); ++k)
+    listed.push_back(line);
+  EXPECT_EQ(listed, expected);
+  // Each run's line has one entry per property.
+  ASSERT_TRUE(std::getline(in, line));
+  EXPECT_EQ(line, "4 runs");
+  ASSERT_TRUE(std::getline(in, line));
+  std::size_t entries = 0;
+  for (std::size_t at = 0; (at = line.find("; ", at)) != std::string::npos; at += 2) ++entries;
+  EXPECT_EQ(entries, expected.size()) << line;
+  // The ENUM columns are the log's enum types, each with its values.
+  std::size_t enums = 0;
+  for (const Column& c : run_columns()) enums += c.ompl.type == "ENUM";
+  const std::string enum_types = std::to_string(enums) + " enum types\nkind|";
+  EXPECT_NE(log.find(enum_types), std::string::npos);
+  std::string cause_values = "\ncause|";
+  cause_values += planners::failure_cause_names()[0];
+  EXPECT_NE(log.find(cause_values + "|"), std::string::npos);
 }
 
 }  // namespace

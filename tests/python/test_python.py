@@ -85,6 +85,11 @@ def test_train_with_progress_and_walk(tmp_path):
     assert hand["end"] == "goal"
     with pytest.raises(ValueError, match="needs weights"):
         footfall.walk(scorer="learned")
+    # Scorers by name: the names are the library's table, and an unknown one lists them all.
+    assert footfall.scorer_names == ["learned", "hand", "zero", "random"]
+    with pytest.raises(ValueError, match="unknown scorer 'oracle'") as bad:
+        footfall.walk(scorer="oracle")
+    assert all(name in str(bad.value) for name in footfall.scorer_names)
 
 
 def request(fmap, start, goal, scorer="hand"):
@@ -221,6 +226,15 @@ def test_the_bench_runner_matches_the_cli_and_plots(tmp_path):
                  if not k.startswith("time_")} for r in rows]
     assert untimed(footfall.read_runs(str(cli / "runs.csv"))) == \
         untimed(footfall.read_runs(str(out / "runs.csv")))
+    # Every row has exactly runs.csv's columns (the one column table), in order.
+    with open(out / "runs.csv") as f:
+        header = f.readline().rstrip("\n").split(",")
+    assert len(header) > 20
+    for row in footfall.read_runs(str(out / "runs.csv")) + result.rows:
+        assert list(row) == header
+    row = result.rows[0]
+    assert isinstance(row["run_id"], int) and isinstance(row["feasible"], bool)
+    assert isinstance(row["start_x"], float) and row["status"] in footfall.PlanStatus.__members__
     shards = []
     for k in (1, 2):
         part = footfall.run_suite(suite, shard=f"{k}/2", pictures=False)

@@ -24,7 +24,9 @@
 #include <random>
 #include <set>
 #include <sstream>
+#include <variant>
 
+#include "footfall/bench/run_columns.hpp"
 #include "footfall/bench/stats.hpp"
 #include "footfall/error.hpp"
 #include "footfall/io/atomic_file.hpp"
@@ -400,6 +402,39 @@ std::string summary_markdown(const SuiteInfo& s, const std::vector<RunRow>& rows
 
 // ---- OMPL's benchmark log --------------------------------------------------------
 
+std::vector<OmplRunProperty> ompl_run_properties(const std::vector<RunRow>& rows) {
+  std::vector<OmplRunProperty> out;
+  for (const Column& c : run_columns()) {
+    if (c.ompl.name.empty()) continue;
+    OmplRunProperty p{std::string(c.ompl.name), std::string(c.ompl.type), {}, {}};
+    const bool is_enum = c.ompl.type == "ENUM";
+    if (is_enum && c.names)
+      for (std::string_view n : c.names()) p.enum_values.emplace_back(n);
+    else if (is_enum)
+      for (const RunRow& r : rows) {
+        const std::string v = std::get<std::string>(c.get(r));
+        if (std::find(p.enum_values.begin(), p.enum_values.end(), v) == p.enum_values.end())
+          p.enum_values.push_back(v);
+      }
+    p.value = [get = c.get, values = p.enum_values, is_enum](const RunRow& r) -> std::string {
+      const ColumnValue v = get(r);
+      if (is_enum) {
+        const auto& text = std::get<std::string>(v);
+        return std::to_string(std::find(values.begin(), values.end(), text) - values.begin());
+      }
+      if (const auto* d = std::get_if<double>(&v))
+        return std::isfinite(*d) ? fmt(*d, "%.9g") : std::string("nan");
+      if (const auto* n = std::get_if<std::uint64_t>(&v)) return std::to_string(*n);
+      if (const auto* b = std::get_if<bool>(&v)) return *b ? "1" : "0";
+      return std::get<std::string>(v);
+    };
+    out.push_back(std::move(p));
+  }
+  // OMPL's own property, not a column: whether the run reached the goal.
+  out.push_back({"solved", "BOOLEAN", {}, [](const RunRow& r) { return ok(r) ? "1" : "0"; }});
+  return out;
+}
+
 std::string ompl_log(const SuiteInfo& s, const std::vector<RunRow>& rows, double seconds) {
   std::ostringstream o;
   char host[256] = "unknown";
@@ -408,7 +443,6 @@ std::string ompl_log(const SuiteInfo& s, const std::vector<RunRow>& rows, double
   const std::time_t now = std::time(nullptr);
   char date[64];
   std::strftime(date, sizeof date, "%Y-%m-%d %H:%M:%S", std::gmtime(&now));
-  const auto kinds = kinds_of(rows);
   std::vector<std::string> terrains;
   for (const RunRow& r : rows)
     if (std::find(terrains.begin(), terrains.end(), r.terrain) == terrains.end())
@@ -444,23 +478,22 @@ std::string ompl_log(const SuiteInfo& s, const std::vector<RunRow>& rows, double
   for (const RunRow& r : rows) ++per_planner[planner_of(r)];
   o << (per_planner.empty() ? 0 : per_planner.begin()->second) << " runs per planner\n";
   o << seconds << " seconds spent to collect the data\n";
-  o << "3 enum types\n";
-  o << "status";
-  for (std::string_view name : planners::plan_status_names()) o << "|" << name;
-  o << "\ncause";
-  for (std::string_view name : planners::failure_cause_names()) o << "|" << name;
-  o << "\nkind";
-  for (const auto& k : kinds) o << "|" << k;
-  o << "\n";
+  const std::vector<OmplRunProperty> properties = ompl_run_properties(rows);
+  std::size_t enums = 0;
+  for (const OmplRunProperty& p : properties) enums += !p.enum_values.empty();
+  o << enums << " enum types\n";
+  for (const OmplRunProperty& p : properties) {
+    if (p.enum_values.empty()) continue;
+    o << p.name;
+    for (const std::string& v : p.enum_values) o << "|" << v;
+    o << "\n";
+  }
 
   std::vector<std::string> planners;
   for (const ScorerSpec& sc : s.scorers)
     for (ComRule c : s.com_rules)
       planners.push_back(many_com ? sc.label + "_" + std::string(to_string(c)) : sc.label);
   o << planners.size() << " planners\n";
-  const auto value = [](double v) {
-    return std::isfinite(v) ? fmt(v, "%.9g") : std::string("nan");
-  };
   for (const std::string& name : planners) {
     const ScorerSpec* spec = nullptr;
     for (const ScorerSpec& sc : s.scorers)
@@ -472,25 +505,15 @@ std::string ompl_log(const SuiteInfo& s, const std::vector<RunRow>& rows, double
       << (spec && !spec->weights_path.empty() ? fs::path(spec->weights_path).filename().string()
                                               : "none")
       << "\n";
-    o << "19 properties for each run\n"
-         "run_id INTEGER\nterrain VARCHAR(128)\nkind ENUM\ndifficulty REAL\npair INTEGER\n"
-         "seed INTEGER\ntime REAL\nsolved BOOLEAN\nstatus ENUM\ncause ENUM\nsteps INTEGER\n"
-         "distance_to_goal REAL\nbody_path_length REAL\nsolution_length REAL\nmin_margin REAL\n"
-         "mean_margin REAL\ntime_per_step REAL\nsearch VARCHAR(16)\nexpansions INTEGER\n";
+    o << properties.size() << " properties for each run\n";
+    for (const OmplRunProperty& p : properties) o << p.name << " " << p.type << "\n";
     std::vector<const RunRow*> mine;
     for (const RunRow& r : rows)
       if (planner_of(r) == name) mine.push_back(&r);
     o << mine.size() << " runs\n";
     for (const RunRow* r : mine) {
-      const auto kind_index = std::find(kinds.begin(), kinds.end(), r->kind) - kinds.begin();
-      o << r->run_id << "; " << r->terrain << "; " << kind_index << "; " << value(r->difficulty)
-        << "; " << r->pair << "; " << r->seed << "; " << value(r->time_total_s) << "; "
-        << (ok(*r) ? 1 : 0) << "; " << static_cast<int>(r->status) << "; "
-        << static_cast<int>(r->cause) << "; " << r->steps << "; " << value(r->distance_to_goal_m)
-        << "; " << value(r->body_path_m) << "; " << value(r->walked_m) << "; "
-        << value(r->min_margin_m) << "; " << value(r->mean_margin_m) << "; "
-        << value(r->time_per_step_ms) << "; " << planners::to_string(r->search) << "; "
-        << r->expansions << "; \n";
+      for (const OmplRunProperty& p : properties) o << p.value(*r) << "; ";
+      o << "\n";
     }
     o << ".\n";
   }

@@ -7,9 +7,11 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <variant>
 
 #include "bindings.hpp"
 #include "footfall/bench/outputs.hpp"
+#include "footfall/bench/run_columns.hpp"
 #include "footfall/bench/suite.hpp"
 #include "footfall/error.hpp"
 #include "footfall/io/atomic_file.hpp"
@@ -18,35 +20,13 @@ namespace footfall::python {
 
 namespace {
 
-/// A row as Python sees it: runs.csv's columns, parsed (NaN where empty).
+/// A row as Python sees it: runs.csv's columns (the column table), parsed
+/// (NaN where empty).
 py::dict row_dict(const bench::RunRow& r) {
   py::dict d;
-  d["run_id"] = r.run_id;
-  d["suite"] = r.suite;
-  d["terrain"] = r.terrain;
-  d["kind"] = r.kind;
-  d["difficulty"] = r.difficulty;
-  d["robot"] = r.robot;
-  d["feasible"] = r.feasible;
-  d["pair"] = r.pair;
-  d["start"] =
-      py::make_tuple(r.start_goal.start.x(), r.start_goal.start.y(), r.start_goal.start.z());
-  d["goal"] = py::make_tuple(r.start_goal.goal.x(), r.start_goal.goal.y());
-  d["scorer"] = r.scorer;
-  d["com_rule"] = std::string(to_string(r.com_rule));
-  d["seed"] = r.seed;
-  d["status"] = std::string(planners::to_string(r.status));
-  d["cause"] = std::string(planners::to_string(r.cause));
-  d["steps"] = r.steps;
-  d["distance_to_goal_m"] = r.distance_to_goal_m;
-  d["body_path_m"] = r.body_path_m;
-  d["walked_m"] = r.walked_m;
-  d["min_margin_m"] = r.min_margin_m;
-  d["mean_margin_m"] = r.mean_margin_m;
-  d["search"] = std::string(planners::to_string(r.search));
-  d["expansions"] = r.expansions;
-  d["time_total_s"] = r.time_total_s;
-  d["time_per_step_ms"] = r.time_per_step_ms;
+  for (const bench::Column& c : bench::run_columns())
+    d[py::str(std::string(c.name))] =
+        std::visit([](const auto& v) { return py::cast(v); }, c.get(r));
   return d;
 }
 
