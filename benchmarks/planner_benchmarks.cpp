@@ -64,12 +64,7 @@ BENCHMARK(BM_Plan10mRough)->Unit(benchmark::kMillisecond);
 /// 1.5 at x = 5), or a slalom of three alternating from either side.
 const planners::TraversabilityGrid& walls_grid(int slalom) {
   static const auto make = [](bool three) {
-    HeightGrid g;
-    g.geometry.origin_W = {0.0, -3.0};
-    g.geometry.cell_m = 0.02;
-    g.geometry.nx = 500;
-    g.geometry.ny = 300;
-    g.height_m.assign(g.geometry.cell_count(), 0.0F);
+    HeightGrid g = HeightGrid::flat({0.0, -3.0}, 500, 300, 0.02);
     for (int j = 0; j < g.geometry.ny; ++j)
       for (int i = 0; i < g.geometry.nx; ++i) {
         const Eigen::Vector2d p = g.geometry.centre_W(i, j);
@@ -122,12 +117,7 @@ BENCHMARK(BM_BodyPath)
 const FootholdMap& feasibility_map(int medium, int blocked) {
   static const auto make = [](int m, int b) {
     const RobotModel robot = robot_preset(m != 0 ? "medium" : "small");
-    HeightGrid g;
-    g.geometry.origin_W = {0.0, -1.5};
-    g.geometry.cell_m = 0.02;
-    g.geometry.nx = 250;
-    g.geometry.ny = 150;
-    g.height_m.assign(g.geometry.cell_count(), 0.0F);
+    HeightGrid g = HeightGrid::flat({0.0, -1.5}, 250, 150, 0.02);
     for (int j = 0; j < g.geometry.ny && b != 0; ++j)
       for (int i = 0; i < g.geometry.nx; ++i) {
         const double x = g.geometry.centre_W(i, j).x();

@@ -17,13 +17,7 @@ namespace {
 using footfall::testing::expect_error;
 
 HeightGrid grid(int nx, int ny, double cell, float h = 0.0F) {
-  HeightGrid g;
-  g.geometry.origin_W = {0.0, 0.0};
-  g.geometry.cell_m = cell;
-  g.geometry.nx = nx;
-  g.geometry.ny = ny;
-  g.height_m.assign(g.geometry.cell_count(), h);
-  return g;
+  return HeightGrid::flat({0.0, 0.0}, nx, ny, cell, h);
 }
 
 TEST(FootholdMap, CellsFitIn32Bytes) { EXPECT_LE(sizeof(FootholdCell), 32u); }

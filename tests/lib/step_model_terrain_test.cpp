@@ -20,12 +20,7 @@ using footfall::testing::expect_error;
 
 /// A 3 m × 1 m map, flat at z = 0 up to x = `step_x`, then at `rise`.
 std::shared_ptr<FootholdMap> step_map(double step_x, float rise, double gap_x = -1.0) {
-  HeightGrid g;
-  g.geometry.origin_W = {0.0, -0.5};
-  g.geometry.cell_m = 0.02;
-  g.geometry.nx = 150;
-  g.geometry.ny = 50;
-  g.height_m.assign(g.geometry.cell_count(), 0.0F);
+  HeightGrid g = HeightGrid::flat({0.0, -0.5}, 150, 50, 0.02);
   for (int j = 0; j < g.geometry.ny; ++j) {
     for (int i = 0; i < g.geometry.nx; ++i) {
       const double x = g.geometry.centre_W(i, j).x();
@@ -158,12 +153,7 @@ TEST(StepModelTerrain, AStepOfExactlyTheMaxStepHeightIsAllowedAndOneMillimetreMo
 /// The medium robot on a 3 m × 1 m map at `top` up to x = 0.9, at 0 beyond:
 /// a step down just ahead of its front feet.
 StepModel medium_above_a_step_down(float top) {
-  HeightGrid g;
-  g.geometry.origin_W = {0.0, -0.5};
-  g.geometry.cell_m = 0.02;
-  g.geometry.nx = 150;
-  g.geometry.ny = 50;
-  g.height_m.assign(g.geometry.cell_count(), 0.0F);
+  HeightGrid g = HeightGrid::flat({0.0, -0.5}, 150, 50, 0.02);
   for (int j = 0; j < g.geometry.ny; ++j)
     for (int i = 0; i < g.geometry.nx; ++i)
       if (g.geometry.centre_W(i, j).x() < 0.9) g.at(i, j) = top;

@@ -15,15 +15,7 @@ namespace footfall::planners::test_terrain {
 inline constexpr float kNoSupport = std::numeric_limits<float>::quiet_NaN();
 
 /// Flat ground at z = 0 over [0, 5] × [−1.5, 1.5] m.
-inline HeightGrid flat_5_by_3() {
-  HeightGrid g;
-  g.geometry.origin_W = {0.0, -1.5};
-  g.geometry.cell_m = 0.02;
-  g.geometry.nx = 250;
-  g.geometry.ny = 150;
-  g.height_m.assign(g.geometry.cell_count(), 0.0F);
-  return g;
-}
+inline HeightGrid flat_5_by_3() { return HeightGrid::flat({0.0, -1.5}, 250, 150, 0.02); }
 
 /// Sets every cell whose centre satisfies `inside(p_W)` to `height_m`.
 template <typename Inside>

@@ -18,15 +18,7 @@ namespace {
 
 /// A flat 8 m × 6 m map at 2 cm, optionally with a wall or a gap across x = 4
 /// from y = −3 to y = 1.5 (open above).
-HeightGrid flat_8_by_6() {
-  HeightGrid g;
-  g.geometry.origin_W = {0.0, -3.0};
-  g.geometry.cell_m = 0.02;
-  g.geometry.nx = 400;
-  g.geometry.ny = 300;
-  g.height_m.assign(g.geometry.cell_count(), 0.0F);
-  return g;
-}
+HeightGrid flat_8_by_6() { return HeightGrid::flat({0.0, -3.0}, 400, 300, 0.02); }
 
 std::shared_ptr<FootholdMap> map(char obstacle = ' ') {
   HeightGrid g = flat_8_by_6();

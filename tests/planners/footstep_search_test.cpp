@@ -47,12 +47,8 @@ World flat(double length_m) {
 
 /// A 2 cm height grid over [−0.6, length + 1] × [−1, 1]: `height(x, y)`, NaN for no support.
 World terrain(double length_m, const std::function<float(double, double)>& height) {
-  HeightGrid g;
-  g.geometry.origin_W = {-0.6, -1.0};
-  g.geometry.cell_m = 0.02;
-  g.geometry.nx = static_cast<int>(std::lround((length_m + 1.6) / 0.02));
-  g.geometry.ny = 100;
-  g.height_m.resize(g.geometry.cell_count());
+  HeightGrid g = HeightGrid::flat(
+      {-0.6, -1.0}, static_cast<int>(std::lround((length_m + 1.6) / 0.02)), 100, 0.02);
   for (int j = 0; j < g.geometry.ny; ++j)
     for (int i = 0; i < g.geometry.nx; ++i) {
       const Eigen::Vector2d p = g.geometry.centre_W(i, j);

@@ -26,12 +26,7 @@ using footfall::testing::TempDir;
 /// x ∈ [2.5, 3], y > 0.6, and a ramp too steep to stand on (45°) at
 /// x ∈ [4.5, 5], y < −0.6.
 std::shared_ptr<const FootholdMap> terrain() {
-  HeightGrid g;
-  g.geometry.origin_W = {0.0, -1.5};
-  g.geometry.cell_m = 0.02;
-  g.geometry.nx = 300;
-  g.geometry.ny = 150;
-  g.height_m.assign(g.geometry.cell_count(), 0.0F);
+  HeightGrid g = HeightGrid::flat({0.0, -1.5}, 300, 150, 0.02);
   for (int j = 0; j < g.geometry.ny; ++j)
     for (int i = 0; i < g.geometry.nx; ++i) {
       const Eigen::Vector2d p = g.geometry.centre_W(i, j);

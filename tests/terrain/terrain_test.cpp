@@ -22,12 +22,8 @@ const std::string kData = std::string(FOOTFALL_DATA_DIR) + "/terrains";
 
 /// A smooth bump on a 2 m × 1 m grid at `cell`, origin on the voxel grid.
 HeightGrid bump(double cell) {
-  HeightGrid g;
-  g.geometry.origin_W = {-1.0, -0.5};
-  g.geometry.cell_m = cell;
-  g.geometry.nx = static_cast<int>(std::lround(2.0 / cell));
-  g.geometry.ny = static_cast<int>(std::lround(1.0 / cell));
-  g.height_m.resize(g.geometry.cell_count());
+  HeightGrid g = HeightGrid::flat({-1.0, -0.5}, static_cast<int>(std::lround(2.0 / cell)),
+                                  static_cast<int>(std::lround(1.0 / cell)), cell);
   for (int j = 0; j < g.geometry.ny; ++j)
     for (int i = 0; i < g.geometry.nx; ++i) {
       const Eigen::Vector2d p = g.geometry.centre_W(i, j);
@@ -71,12 +67,7 @@ TEST(Terrain, HeightmapOctreeAndFootholdsAgreeWithinOneVoxel) {
 // leaves, whose centres OctoMap gives as floats), and the IHMC ramp's start
 // became untraversable.
 TEST(Terrain, ACellThatIsNotAMultipleOfTheResolutionKeepsEverySurface) {
-  HeightGrid g;
-  g.geometry.origin_W = {-0.39, -2.91};
-  g.geometry.cell_m = 0.03;
-  g.geometry.nx = 100;
-  g.geometry.ny = 100;
-  g.height_m.assign(g.geometry.cell_count(), -0.18F);
+  HeightGrid g = HeightGrid::flat({-0.39, -2.91}, 100, 100, 0.03, -0.18F);
   const Terrain t = Terrain::from_heights(g);
   for (double cell : {0.04, 0.05, 0.07}) {
     SampleOptions o;

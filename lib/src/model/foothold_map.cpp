@@ -159,6 +159,17 @@ void GridGeometry::validate(std::string_view what) const {
                 std::to_string(ny) + " cells)");
 }
 
+HeightGrid HeightGrid::flat(const Eigen::Vector2d& origin_W, int nx, int ny, double cell_m,
+                            float z_m) {
+  HeightGrid g;
+  g.geometry.origin_W = origin_W;
+  g.geometry.cell_m = cell_m;
+  g.geometry.nx = nx;
+  g.geometry.ny = ny;
+  g.height_m.assign(g.geometry.cell_count(), z_m);
+  return g;
+}
+
 void HeightGrid::validate(std::string_view what) const {
   geometry.validate(what);
   if (height_m.size() != geometry.cell_count())

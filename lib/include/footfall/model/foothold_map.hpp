@@ -46,6 +46,9 @@ struct HeightGrid {
 
   float at(int i, int j) const { return height_m[static_cast<std::size_t>(j) * geometry.nx + i]; }
   float& at(int i, int j) { return height_m[static_cast<std::size_t>(j) * geometry.nx + i]; }
+  /// nx × ny cells of `cell_m` from the min corner `origin_W`, every one at `z_m`.
+  [[nodiscard]] static HeightGrid flat(const Eigen::Vector2d& origin_W, int nx, int ny,
+                                       double cell_m, float z_m = 0.0F);
   /// @throws Error naming `what` when the geometry is invalid, the height count
   /// does not match it, or a height is infinite.
   void validate(std::string_view what) const;
