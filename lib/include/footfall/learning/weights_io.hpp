@@ -51,12 +51,12 @@ std::string weights_to_json(const WeightsFile& w);
 /// @throws Error naming the source and the problem: not JSON, another
 /// format or version, an unknown feature set, a dimension that does not match
 /// the feature set, a missing key, a value that is not a finite number.
-WeightsFile weights_from_json(const std::string& text, const std::string& source);
+[[nodiscard]] WeightsFile weights_from_json(const std::string& text, const std::string& source);
 
 /// Writes atomically (temporary file, then rename). @throws Error on I/O failure.
 void save_weights(const std::string& path, const WeightsFile& w);
 /// @throws Error naming the file when it is missing, unreadable or invalid.
-WeightsFile load_weights(const std::string& path);
+[[nodiscard]] WeightsFile load_weights(const std::string& path);
 
 /// The terrain a run trained on: the file as given, its content hash and how
 /// it was sampled into footholds.
@@ -94,6 +94,6 @@ struct Checkpoint {
 /// Written atomically: an interrupted write leaves the previous checkpoint.
 void save_checkpoint(const std::string& path, const Checkpoint& c);
 /// @throws Error naming the file and the problem.
-Checkpoint load_checkpoint(const std::string& path);
+[[nodiscard]] Checkpoint load_checkpoint(const std::string& path);
 
 }  // namespace footfall

@@ -66,10 +66,10 @@ class Terrain {
 
   /// Reads a .bt or .ot file, or voxelises an IHMC height map (.json).
   /// @throws Error as load() or read_ihmc_heightmap() do.
-  static Terrain load_any(const std::string& path);
+  [[nodiscard]] static Terrain load_any(const std::string& path);
   /// Reads a .bt or .ot file. @throws Error naming the file when it is
   /// missing, empty, damaged or not an occupancy octree (never half-loaded).
-  static Terrain load(const std::string& path);
+  [[nodiscard]] static Terrain load(const std::string& path);
   /// Voxelises a height grid: one column per cell at the grid's cell size,
   /// nothing where a height is NaN. @throws Error for an invalid grid or one
   /// over options.max_bytes.

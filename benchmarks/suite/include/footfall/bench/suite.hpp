@@ -92,7 +92,7 @@ void check_run_count(const Suite& s);
 /// Reads a suite manifest. Relative paths inside it (terrain files, terrain
 /// manifests, weights) are taken from the manifest's folder.
 /// @throws Error naming the file and the field that is wrong.
-Suite load_suite(const std::string& path);
+[[nodiscard]] Suite load_suite(const std::string& path);
 /// The same from text; `base_dir` resolves relative paths, `what` names it in errors.
 Suite parse_suite(const std::string& text, const std::string& base_dir, const std::string& what);
 
