@@ -14,6 +14,7 @@
 #include <utility>
 #include <vector>
 
+#include "footfall/learning/scorer.hpp"
 #include "footfall/planners/footstep_planner.hpp"
 #include "footfall/terrain/generators.hpp"
 #include "footfall/terrain/terrain.hpp"
@@ -24,8 +25,8 @@ namespace footfall::bench {
 /// the "planner" in OMPL's log; `type` is learned, hand, zero or random.
 struct ScorerSpec {
   std::string label;
-  std::string type;
-  std::string weights_path;  ///< learned only; resolved against the suite's folder
+  ScorerKind kind{ScorerKind::kHand};  ///< "type" in the suite (the label when not given)
+  std::string weights_path;            ///< learned only; resolved against the suite's folder
   /// This scorer's footstep search, when not the suite's.
   std::optional<planners::FootstepSearchKind> search{};
 };
@@ -91,7 +92,7 @@ void check_run_count(const Suite& s);
 /// Reads a suite manifest. Relative paths inside it (terrain files, terrain
 /// manifests, weights) are taken from the manifest's folder.
 /// @throws Error naming the file and the field that is wrong.
-Suite load_suite(const std::string& path);
+[[nodiscard]] Suite load_suite(const std::string& path);
 /// The same from text; `base_dir` resolves relative paths, `what` names it in errors.
 Suite parse_suite(const std::string& text, const std::string& base_dir, const std::string& what);
 
