@@ -21,65 +21,61 @@ namespace footfall::cli {
 
 namespace {
 
-Args plan_args(){std::vector<OptionSpec> specs{
-    {"preset", "NAME",
-     "scorers: instead of one plan, plan 10 random start-goal pairs on every generated kind "
-     "at difficulties 0.3, 0.6, 1 with each scorer and print the table",
-     ""},
-    {"pairs", "N", "--preset scorers: start-goal pairs per terrain", "10"},
-    {"threads", "N", "--preset scorers: worker threads", "2"},
-    {"json", "FILE", "--preset scorers: write every run here (JSON)", ""},
-    {"quiet", "", "no progress output", ""},
-    {"terrain", "FILE", "the terrain (.bt, .ot, or an IHMC height map .json)", ""},
-    {"start", "X,Y,YAW", "start pose [m, m, rad]", ""},
-    {"goal", "X,Y", "goal position [m]", ""},
-    {"tolerance", "M", "goal tolerance: the COM within this of the goal [m]", "0.15"},
-    {"scorer", "NAME", join_names(scorer_kind_names()) + " (learned needs --weights)",
-     std::string(to_string(ScorerKind::kHand))},
-    {"weights", "FILE",
-     "learned weights (default: data/weights/navigation.json, from footfall train --preset "
-     "navigation)",
-     ""},
-    {"robot", "NAME", "robot preset: " + join_names(robot_preset_names()), "small"},
-    {"com", "RULE", "COM shift rule: " + join_names(com_rule_names()), "incentre"},
-    {"grid", "NAME", "action grid: " + join_names(action_grid_names()) + " (nav144 turns)",
-     "nav144"},
-    {"steps", "N", "step budget", "2000"},
-    {"time", "S", "time budget [s]", "10"},
-    {"body-planner", "NAME",
-     "OMPL planner of the body path: rrt_connect or rrt_star (the same path for the same "
-     "--seed), bit_star or prm_star (not reproducible: they draw from OMPL's own random "
-     "numbers, so their paths differ from run to run whatever --seed is; docs/planning.md)",
-     "rrt_connect"},
-    {"lookahead", "N",
-     "dead-end check: the chosen step must leave N more stable steps (0 = the scorer alone)", "2"},
-    {"search", "NAME",
-<<<<<<< HEAD
-     "how footsteps are chosen: greedy (the report: the scorer alone), lookahead (with the "
-     "dead-end check) or astar (anytime weighted A* in receding windows)",
-     std::string(planners::to_string(planners::kDefaultFootstepSearch))},
-=======
-     "how footsteps are chosen: " + join_names(planners::footstep_search_names()) +
-         " (greedy: the report's, the scorer alone; lookahead: with the dead-end check; "
-         "astar: anytime weighted A* in receding windows)",
-     "lookahead"},
->>>>>>> wip-structure
-    {"seed", "S", "seed of the body path and tie-breaks", "1"},
-    {"out", "FILE", "write the plan here (JSON)", ""},
-    {"png", "FILE",
-     "draw the plan over the terrain here (PNG): axes in metres, scale bar, height colour "
-     "bar, invalid cells by reason, body path, footsteps by leg, start, goal, legend, and a "
-     "title with the status and cause",
-     ""},
-    {"svg", "FILE", "the same picture as SVG (vector; may be given with --png)", ""},
-};
-for (auto& s : sample_option_specs()) specs.push_back(s);
-return Args("footfall plan --terrain F --start X,Y,YAW --goal X,Y [options] --out plan.json",
-            "Plans footsteps to a goal: an OMPL body path, then the step loop with a scorer.",
-            std::move(specs));
+Args plan_args() {
+  std::vector<OptionSpec> specs{
+      {"preset", "NAME",
+       "scorers: instead of one plan, plan 10 random start-goal pairs on every generated kind "
+       "at difficulties 0.3, 0.6, 1 with each scorer and print the table",
+       ""},
+      {"pairs", "N", "--preset scorers: start-goal pairs per terrain", "10"},
+      {"threads", "N", "--preset scorers: worker threads", "2"},
+      {"json", "FILE", "--preset scorers: write every run here (JSON)", ""},
+      {"quiet", "", "no progress output", ""},
+      {"terrain", "FILE", "the terrain (.bt, .ot, or an IHMC height map .json)", ""},
+      {"start", "X,Y,YAW", "start pose [m, m, rad]", ""},
+      {"goal", "X,Y", "goal position [m]", ""},
+      {"tolerance", "M", "goal tolerance: the COM within this of the goal [m]", "0.15"},
+      {"scorer", "NAME", join_names(scorer_kind_names()) + " (learned needs --weights)",
+       std::string(to_string(ScorerKind::kHand))},
+      {"weights", "FILE",
+       "learned weights (default: data/weights/navigation.json, from footfall train --preset "
+       "navigation)",
+       ""},
+      {"robot", "NAME", "robot preset: " + join_names(robot_preset_names()), "small"},
+      {"com", "RULE", "COM shift rule: " + join_names(com_rule_names()), "incentre"},
+      {"grid", "NAME", "action grid: " + join_names(action_grid_names()) + " (nav144 turns)",
+       "nav144"},
+      {"steps", "N", "step budget", "2000"},
+      {"time", "S", "time budget [s]", "10"},
+      {"body-planner", "NAME",
+       "OMPL planner of the body path: rrt_connect or rrt_star (the same path for the same "
+       "--seed), bit_star or prm_star (not reproducible: they draw from OMPL's own random "
+       "numbers, so their paths differ from run to run whatever --seed is; docs/planning.md)",
+       "rrt_connect"},
+      {"lookahead", "N",
+       "dead-end check: the chosen step must leave N more stable steps (0 = the scorer alone)",
+       "2"},
+      {"search", "NAME",
+       "how footsteps are chosen: " + join_names(planners::footstep_search_names()) +
+           " (greedy: the report's, the scorer alone; lookahead: with the dead-end check; "
+           "astar: anytime weighted A* in receding windows)",
+       std::string(planners::to_string(planners::kDefaultFootstepSearch))},
+      {"seed", "S", "seed of the body path and tie-breaks", "1"},
+      {"out", "FILE", "write the plan here (JSON)", ""},
+      {"png", "FILE",
+       "draw the plan over the terrain here (PNG): axes in metres, scale bar, height colour "
+       "bar, invalid cells by reason, body path, footsteps by leg, start, goal, legend, and a "
+       "title with the status and cause",
+       ""},
+      {"svg", "FILE", "the same picture as SVG (vector; may be given with --png)", ""},
+  };
+  for (auto& s : sample_option_specs()) specs.push_back(s);
+  return Args("footfall plan --terrain F --start X,Y,YAW --goal X,Y [options] --out plan.json",
+              "Plans footsteps to a goal: an OMPL body path, then the step loop with a scorer.",
+              std::move(specs));
 }  // namespace
 
-}  // namespace footfall::cli
+}  // namespace
 
 int plan_command(std::span<char* const> argv) {
   Args a = plan_args();

@@ -19,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "footfall/learning/scorer.hpp"
 #include "footfall/learning/weights_io.hpp"
 #include "footfall/model/foothold_presets.hpp"
 #include "footfall/planners/footstep_planner.hpp"
@@ -127,7 +128,8 @@ PlanResult plan_case(const Case& c) {
   q.map = map_of(c, q.robot);
   q.start = {l.start_x, 0.0, 0.0};
   q.goal = {l.goal_x, c.goal_y};
-  q.scorer = make_scorer(c.scorer, std::string(c.scorer) == "learned" ? weights : nullptr, q.robot);
+  const ScorerKind kind = scorer_kind_from_string(c.scorer);
+  q.scorer = make_scorer(kind, kind == ScorerKind::kLearned ? weights : nullptr, q.robot);
   q.search = c.search;
   q.max_steps = 150;
   q.max_time_s = 600.0;  // the step budget binds, never the clock (sanitized builds are slow)
