@@ -15,6 +15,8 @@
 
 #include "footfall/error.hpp"
 #include "footfall/io/atomic_file.hpp"
+#include "footfall/io/cairo_text.hpp"
+#include "footfall/io/markup.hpp"
 #include "footfall/name_table.hpp"
 
 namespace footfall::planners {
@@ -34,53 +36,13 @@ constexpr std::array<io::Rgb, 5> kReasonColours{
 constexpr double kHeightUnderTint = 0.3;
 
 constexpr int kMaxCanvasSide = 16384;
-constexpr const char* kFont = "sans-serif";
-
-// Text sizes [px]: readable at 1:1.
-constexpr double kTitleSize = 18.0;
-constexpr double kTextSize = 13.0;
-constexpr double kTickSize = 12.0;
-constexpr double kPad = 16.0;
+using namespace io::cairo;  // the look every picture shares
 constexpr double kLegendRow = 22.0;
 constexpr double kSwatch = 22.0;
-
-struct SurfaceDeleter {
-  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
-};
-struct ContextDeleter {
-  void operator()(cairo_t* c) const { cairo_destroy(c); }
-};
-using Surface = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
-using Context = std::unique_ptr<cairo_t, ContextDeleter>;
 
 void check(cairo_status_t status, const char* what) {
   if (status != CAIRO_STATUS_SUCCESS)
     throw Error(std::string("plan picture: ") + what + ": " + cairo_status_to_string(status));
-}
-
-cairo_status_t append_bytes(void* closure, const unsigned char* data, unsigned int length) {
-  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-  return CAIRO_STATUS_SUCCESS;
-}
-
-void set_colour(cairo_t* cr, const io::Rgb& c, double alpha = 1.0) {
-  cairo_set_source_rgba(cr, c[0] / 255.0, c[1] / 255.0, c[2] / 255.0, alpha);
-}
-
-std::string fixed(double v, int decimals) {
-  if (std::fabs(v) < 0.5 * std::pow(10.0, -decimals)) v = 0.0;  // no "-0.00"
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
-/// 1, 2 or 5 × 10^k: the smallest not below `raw`.
-double nice_step(double raw) {
-  if (!(raw > 0.0) || !std::isfinite(raw)) return 1.0;
-  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0, 10.0})
-    if (m * mag >= raw * (1.0 - 1e-9)) return m * mag;
-  return 10.0 * mag;
 }
 
 /// 1, 2 or 5 × 10^k: the largest not above `raw`.
@@ -98,67 +60,6 @@ int decimals_for(double step) {
 
 // Cairo's coordinates are 24.8 fixed point: far-off points are pulled in.
 double safe(double v) { return std::clamp(v, -1e6, 1e6); }
-
-/// Text in one font, measured and drawn; every word but tick numbers is also
-/// kept for the SVG's description.
-class Writer {
- public:
-  explicit Writer(cairo_t* cr) : cr_(cr) {}
-
-  double width(const std::string& s, double size, bool bold = false) const {
-    font(size, bold);
-    cairo_text_extents_t e;
-    cairo_text_extents(cr_, s.c_str(), &e);
-    return e.x_advance;
-  }
-  /// Draws `s` with its baseline at y; `align` 0 left, 0.5 centre, 1 right.
-  void text(double x, double y, const std::string& s, double size, bool bold = false,
-            double align = 0.0, const io::Rgb& colour = {0, 0, 0}) const {
-    font(size, bold);
-    const double w = align != 0.0 ? width(s, size, bold) : 0.0;
-    set_colour(cr_, colour);
-    cairo_move_to(cr_, x - align * w, y);
-    cairo_show_text(cr_, s.c_str());
-  }
-  /// Text rotated a quarter turn anticlockwise, centred on (x, y).
-  void vertical(double x, double y, const std::string& s, double size) const {
-    const double w = width(s, size);
-    cairo_save(cr_);
-    cairo_translate(cr_, x, y);
-    cairo_rotate(cr_, -M_PI / 2);
-    text(-0.5 * w, 0.35 * size, s, size);
-    cairo_restore(cr_);
-  }
-  /// `s` cut with an ellipsis to fit `max_width`.
-  std::string fit(const std::string& s, double size, double max_width, bool bold = false) const {
-    if (width(s, size, bold) <= max_width) return s;
-    std::string cut = s;
-    while (!cut.empty() && width(cut + "...", size, bold) > max_width) {
-      // Drop one UTF-8 character: its continuation bytes, then its first byte.
-      while (!cut.empty() && (static_cast<unsigned char>(cut.back()) & 0xC0U) == 0x80U)
-        cut.pop_back();
-      if (!cut.empty()) cut.pop_back();
-    }
-    return cut + "...";
-  }
-
- private:
-  void font(double size, bool bold) const {
-    cairo_select_font_face(cr_, kFont, CAIRO_FONT_SLANT_NORMAL,
-                           bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-    cairo_set_font_size(cr_, size);
-  }
-  cairo_t* cr_;
-};
-
-void set_font_options(cairo_t* cr) {
-  cairo_font_options_t* o = cairo_font_options_create();
-  cairo_font_options_set_antialias(o, CAIRO_ANTIALIAS_GRAY);
-  cairo_font_options_set_hint_style(o, CAIRO_HINT_STYLE_SLIGHT);
-  cairo_font_options_set_hint_metrics(o, CAIRO_HINT_METRICS_OFF);  // the same layout in PNG and SVG
-  cairo_set_font_options(cr, o);
-  cairo_font_options_destroy(o);
-}
 
 enum class SwatchKind : std::uint8_t {
   kDisc,
@@ -638,29 +539,6 @@ void draw_legend(cairo_t* cr, const Writer& w, const Layout& L,
   }
 }
 
-std::string xml_escaped(std::string_view s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += (static_cast<unsigned char>(c) < 0x20 && c != '\n') ? ' ' : c;
-    }
-  }
-  return out;
-}
-
 /// Cairo draws SVG text as glyph outlines: the words go into <title> and
 /// <desc> right after the opening <svg> tag, for search, screen readers and
 /// tests. The map image is marked to be scaled without smoothing.
@@ -675,8 +553,8 @@ void add_svg_words(std::string& svg, const Layout& L, const std::vector<LegendEn
   // The map's cells are data: a viewer must not blur them when it scales the image.
   for (std::size_t k = svg.find("<image "); k != std::string::npos; k = svg.find("<image ", k + 1))
     svg.insert(k + 7, "style=\"image-rendering:optimizeSpeed;image-rendering:pixelated\" ");
-  svg.insert(end + 1, "\n<title>" + xml_escaped(L.title) + "</title>\n<desc>" + xml_escaped(desc) +
-                          "</desc>");
+  svg.insert(end + 1, "\n<title>" + io::markup_escaped(L.title) + "</title>\n<desc>" +
+                          io::markup_escaped(desc) + "</desc>");
 }
 
 /// The layout, measured on a scratch surface before anything is drawn.

@@ -13,6 +13,7 @@
 #include <memory>
 
 #include "footfall/error.hpp"
+#include "footfall/io/cairo_text.hpp"
 
 namespace footfall::bench::charts {
 
@@ -31,11 +32,7 @@ constexpr std::array<io::Rgb, 10> kScorerColours{{{31, 119, 180},
                                                   {188, 189, 34},
                                                   {23, 190, 207}}};
 
-constexpr const char* kFont = "sans-serif";
-constexpr double kTitleSize = 18.0;
-constexpr double kTextSize = 13.0;
-constexpr double kTickSize = 12.0;
-constexpr double kPad = 16.0;
+using namespace io::cairo;  // the look every picture shares
 
 // The layout [px]: fixed, so every chart of a suite has one size.
 constexpr int kHeight = 440;
@@ -56,113 +53,19 @@ constexpr io::Rgb kBlack{0, 0, 0};
 constexpr io::Rgb kGrid{225, 225, 225};
 constexpr io::Rgb kGrey{60, 60, 60};
 
-struct SurfaceDeleter {
-  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
-};
-struct ContextDeleter {
-  void operator()(cairo_t* c) const { cairo_destroy(c); }
-};
-using Surface = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
-using Context = std::unique_ptr<cairo_t, ContextDeleter>;
-
 void check(cairo_status_t status, const char* what) {
   if (status != CAIRO_STATUS_SUCCESS)
     throw Error(std::string("suite chart: ") + what + ": " + cairo_status_to_string(status));
-}
-
-cairo_status_t append_bytes(void* closure, const unsigned char* data, unsigned int length) {
-  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-  return CAIRO_STATUS_SUCCESS;
-}
-
-void set_colour(cairo_t* cr, const io::Rgb& c) {
-  cairo_set_source_rgb(cr, c[0] / 255.0, c[1] / 255.0, c[2] / 255.0);
 }
 
 int group_width(std::size_t series) {
   return std::max(kMinGroupWidth, kSlot * static_cast<int>(series) + 30);
 }
 
-/// 1, 2 or 5 × 10^k: the smallest not below `raw`.
-double nice_step(double raw) {
-  if (!(raw > 0.0) || !std::isfinite(raw)) return 1.0;
-  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0, 10.0})
-    if (m * mag >= raw * (1.0 - 1e-9)) return m * mag;
-  return 10.0 * mag;
-}
-
-std::string fixed(double v, int decimals) {
-  if (std::fabs(v) < 0.5 * std::pow(10.0, -decimals)) v = 0.0;  // no "-0"
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
-
 std::string general(double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%g", v);
   return buf;
-}
-
-/// Text in one font, measured and drawn.
-class Writer {
- public:
-  explicit Writer(cairo_t* cr) : cr_(cr) {}
-
-  double width(const std::string& s, double size, bool bold = false) const {
-    font(size, bold);
-    cairo_text_extents_t e;
-    cairo_text_extents(cr_, s.c_str(), &e);
-    return e.x_advance;
-  }
-  /// Draws `s` with its baseline at y; `align` 0 left, 0.5 centre, 1 right.
-  void text(double x, double y, const std::string& s, double size, bool bold = false,
-            double align = 0.0, const io::Rgb& colour = kBlack) const {
-    const double w = align != 0.0 ? width(s, size, bold) : 0.0;
-    font(size, bold);
-    set_colour(cr_, colour);
-    cairo_move_to(cr_, x - align * w, y);
-    cairo_show_text(cr_, s.c_str());
-    cairo_new_path(cr_);
-  }
-  /// Text rotated a quarter turn anticlockwise, centred on (x, y).
-  void vertical(double x, double y, const std::string& s, double size) const {
-    const double w = width(s, size);
-    cairo_save(cr_);
-    cairo_translate(cr_, x, y);
-    cairo_rotate(cr_, -M_PI / 2);
-    text(-0.5 * w, 0.35 * size, s, size);
-    cairo_restore(cr_);
-  }
-  /// `s` cut with an ellipsis to fit `max_width`.
-  std::string fit(const std::string& s, double size, double max_width, bool bold = false) const {
-    if (width(s, size, bold) <= max_width) return s;
-    std::string cut = s;
-    while (!cut.empty() && width(cut + "...", size, bold) > max_width) {
-      while (!cut.empty() && (static_cast<unsigned char>(cut.back()) & 0xC0U) == 0x80U)
-        cut.pop_back();
-      if (!cut.empty()) cut.pop_back();
-    }
-    return cut + "...";
-  }
-
- private:
-  void font(double size, bool bold) const {
-    cairo_select_font_face(cr_, kFont, CAIRO_FONT_SLANT_NORMAL,
-                           bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-    cairo_set_font_size(cr_, size);
-  }
-  cairo_t* cr_;
-};
-
-void set_font_options(cairo_t* cr) {
-  cairo_font_options_t* o = cairo_font_options_create();
-  cairo_font_options_set_antialias(o, CAIRO_ANTIALIAS_GRAY);
-  cairo_font_options_set_hint_style(o, CAIRO_HINT_STYLE_SLIGHT);
-  cairo_font_options_set_hint_metrics(o, CAIRO_HINT_METRICS_OFF);
-  cairo_set_font_options(cr, o);
-  cairo_font_options_destroy(o);
 }
 
 /// The y axis: its ends, the map from values to pixels and its ticks.

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "footfall/error.hpp"
+#include "footfall/io/markup.hpp"
 
 namespace footfall::bench {
 
@@ -24,29 +25,6 @@ constexpr std::string_view kStyle =
     "figure{margin:1.5em 0}img{max-width:100%;height:auto;border:1px solid #ddd}"
     "figcaption{color:#555;font-size:90%}code{background:#f3f3f3;padding:0 3px}";
 
-std::string escaped(std::string_view s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 /// Escaped text with `code` and **bold** as elements.
 std::string inline_html(std::string_view s) {
   std::string out;
@@ -60,7 +38,7 @@ std::string inline_html(std::string_view s) {
       bold = !bold;
       ++i;
     } else {
-      out += escaped(s.substr(i, 1));
+      out += io::markup_escaped(s.substr(i, 1));
     }
   }
   if (code) out += "</code>";
@@ -129,7 +107,7 @@ std::string report_html(const std::string& suite_name, const std::string& summar
   }
   std::ostringstream o;
   o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
-    << "<title>footfall suite " << escaped(suite_name) << "</title>\n<style>" << kStyle
+    << "<title>footfall suite " << io::markup_escaped(suite_name) << "</title>\n<style>" << kStyle
     << "</style>\n</head>\n<body>\n";
   std::vector<std::string_view> paragraph;
   const auto flush = [&] {
@@ -161,8 +139,8 @@ std::string report_html(const std::string& suite_name, const std::string& summar
       if (!is_plain_png_name(file))
         throw Error("report.html: the summary links '" + file +
                     "', which is not a plain .png file name of the folder");
-      o << "<figure><img alt=\"" << escaped(alt) << "\" src=\"data:image/png;base64,"
-        << base64(read_image(file)) << "\"><figcaption>" << escaped(file)
+      o << "<figure><img alt=\"" << io::markup_escaped(alt) << "\" src=\"data:image/png;base64,"
+        << base64(read_image(file)) << "\"><figcaption>" << io::markup_escaped(file)
         << "</figcaption></figure>\n";
       continue;
     }
