@@ -12,6 +12,7 @@
 #include "charts.hpp"
 #include "footfall/bench/outputs.hpp"
 #include "footfall/bench/suite.hpp"
+#include "png_test_support.hpp"
 #include "test_support.hpp"
 
 namespace footfall::bench {
@@ -36,50 +37,8 @@ const std::map<std::string, ChartFn> kChartFiles{{"success.png", success_plot_pn
                                                  {"time_per_plan.png", time_plot_png},
                                                  {"steps_per_metre.png", steps_per_metre_plot_png}};
 
-/// A PNG read back by cairo.
-struct Decoded {
-  cairo_status_t status{CAIRO_STATUS_READ_ERROR};
-  int width{0}, height{0};
-  std::vector<io::Rgb> pixels;
-  int count(const io::Rgb& c) const {
-    return static_cast<int>(std::count(pixels.begin(), pixels.end(), c));
-  }
-};
-
-Decoded decode_png(const std::string& bytes) {
-  struct Reader {
-    const std::string* data;
-    std::size_t pos;
-  } reader{&bytes, 0};
-  cairo_surface_t* s = cairo_image_surface_create_from_png_stream(
-      [](void* closure, unsigned char* out, unsigned int n) {
-        auto* r = static_cast<Reader*>(closure);
-        if (r->pos + n > r->data->size()) return CAIRO_STATUS_READ_ERROR;
-        std::copy_n(r->data->data() + r->pos, n, out);
-        r->pos += n;
-        return CAIRO_STATUS_SUCCESS;
-      },
-      &reader);
-  Decoded d;
-  d.status = cairo_surface_status(s);
-  if (d.status == CAIRO_STATUS_SUCCESS) {
-    cairo_surface_flush(s);
-    d.width = cairo_image_surface_get_width(s);
-    d.height = cairo_image_surface_get_height(s);
-    const int stride = cairo_image_surface_get_stride(s);
-    const unsigned char* data = cairo_image_surface_get_data(s);
-    for (int y = 0; y < d.height; ++y)
-      for (int x = 0; x < d.width; ++x) {
-        std::uint32_t v;
-        std::copy_n(data + static_cast<std::ptrdiff_t>(y) * stride + 4 * x, 4,
-                    reinterpret_cast<unsigned char*>(&v));
-        d.pixels.push_back({static_cast<std::uint8_t>(v >> 16U), static_cast<std::uint8_t>(v >> 8U),
-                            static_cast<std::uint8_t>(v)});
-      }
-  }
-  cairo_surface_destroy(s);
-  return d;
-}
+using Decoded = footfall::testing::DecodedPng;
+using footfall::testing::decode_png;
 
 std::string base64_decoded(std::string_view text) {
   static const std::string kDigits =

@@ -1,6 +1,7 @@
 // The plan picture: what a reader needs is in it, in PNG and in SVG.
 
 #include "footfall/planners/plan_drawing.hpp"
+#include "png_test_support.hpp"
 
 #include <cairo.h>
 #include <gtest/gtest.h>
@@ -46,59 +47,8 @@ PlanRequest request(int max_steps) {
   return q;
 }
 
-/// A decoded PNG: cairo reads it back.
-struct Decoded {
-  int width{0}, height{0};
-  cairo_format_t format{CAIRO_FORMAT_INVALID};
-  std::vector<io::Rgb> pixels;
-
-  io::Rgb at(const Eigen::Vector2d& p) const {
-    const int x = static_cast<int>(std::floor(p.x())), y = static_cast<int>(std::floor(p.y()));
-    EXPECT_TRUE(x >= 0 && y >= 0 && x < width && y < height) << x << ", " << y;
-    return pixels[static_cast<std::size_t>(y) * width + x];
-  }
-  int count(const io::Rgb& c) const {
-    int n = 0;
-    for (const io::Rgb& p : pixels) n += p == c ? 1 : 0;
-    return n;
-  }
-};
-
-Decoded decode_png(const std::string& bytes) {
-  struct Reader {
-    const std::string* data;
-    std::size_t pos;
-  } reader{&bytes, 0};
-  cairo_surface_t* s = cairo_image_surface_create_from_png_stream(
-      [](void* closure, unsigned char* out, unsigned int n) {
-        auto* r = static_cast<Reader*>(closure);
-        if (r->pos + n > r->data->size()) return CAIRO_STATUS_READ_ERROR;
-        std::copy_n(r->data->data() + r->pos, n, out);
-        r->pos += n;
-        return CAIRO_STATUS_SUCCESS;
-      },
-      &reader);
-  Decoded d;
-  EXPECT_EQ(cairo_surface_status(s), CAIRO_STATUS_SUCCESS);
-  if (cairo_surface_status(s) == CAIRO_STATUS_SUCCESS) {
-    cairo_surface_flush(s);
-    d.width = cairo_image_surface_get_width(s);
-    d.height = cairo_image_surface_get_height(s);
-    d.format = cairo_image_surface_get_format(s);
-    const int stride = cairo_image_surface_get_stride(s);
-    const unsigned char* data = cairo_image_surface_get_data(s);
-    for (int y = 0; y < d.height; ++y)
-      for (int x = 0; x < d.width; ++x) {
-        std::uint32_t v;
-        std::copy_n(data + static_cast<std::ptrdiff_t>(y) * stride + 4 * x, 4,
-                    reinterpret_cast<unsigned char*>(&v));
-        d.pixels.push_back({static_cast<std::uint8_t>(v >> 16U), static_cast<std::uint8_t>(v >> 8U),
-                            static_cast<std::uint8_t>(v)});
-      }
-  }
-  cairo_surface_destroy(s);
-  return d;
-}
+using Decoded = footfall::testing::DecodedPng;
+using footfall::testing::decode_png;
 
 /// Checks that every element of `xml` is closed in order, and returns the
 /// first problem ("" when the tags balance).
@@ -160,6 +110,7 @@ TEST_F(PlanPicture, PngShowsTheLegsTheStartTheGoalAndTheInvalidCellsWhereTheyAre
   EXPECT_EQ(bytes, draw_plan(*ok_request_, *ok_, PictureFormat::kPng));  // the same bytes again
 
   const Decoded png = decode_png(bytes);
+  ASSERT_EQ(png.status, CAIRO_STATUS_SUCCESS);
   const PlanPictureFrame f = plan_picture_frame(*ok_request_, *ok_);
   ASSERT_EQ(png.width, f.width);
   ASSERT_EQ(png.height, f.height);
@@ -193,6 +144,7 @@ TEST_F(PlanPicture, AFailedPlanStillMarksItsGoalAndSaysWhyItFailed) {
   ASSERT_EQ(failed_->status, PlanStatus::kBudgetExhausted) << failed_->message;
   ASSERT_EQ(failed_->cause, FailureCause::kStepBudget);
   const Decoded png = decode_png(draw_plan(*failed_request_, *failed_, PictureFormat::kPng));
+  ASSERT_EQ(png.status, CAIRO_STATUS_SUCCESS);
   const PlanPictureFrame f = plan_picture_frame(*failed_request_, *failed_);
   EXPECT_EQ(png.at(f.to_pixel(failed_request_->goal)), kPictureColours.goal);
   EXPECT_GT(png.count(kPictureColours.goal), 100);
@@ -259,6 +211,7 @@ TEST(PlanPictureErrors, AnInvalidRequestIsStillDrawnWithItsGoalOffTheMapNamed) {
   q.goal = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()};
   q.start = {1e300, -1e300, std::numeric_limits<double>::quiet_NaN()};
   const Decoded png = decode_png(draw_plan(q, r, PictureFormat::kPng));  // nothing to mark
+  ASSERT_EQ(png.status, CAIRO_STATUS_SUCCESS);
   EXPECT_GT(png.width, 0);
 }
 
