@@ -88,7 +88,11 @@ add_test(NAME cli_tests
 set_tests_properties(cli_tests PROPERTIES COST 1000
   ENVIRONMENT "FOOTFALL_CLI=$<TARGET_FILE:footfall>;FOOTFALL_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
 add_subdirectory(readme)
-add_subdirectory(headers)
+# Each public header compiled on its own: a property of the sources, the same
+# in every build type, so the sanitizer presets leave it to the first pass.
+if(FOOTFALL_CHECK_HEADERS)
+  add_subdirectory(headers)
+endif()
 
 # The Python module from the build tree (not in the sanitizer presets: an
 # instrumented module cannot load into an uninstrumented interpreter).
