@@ -891,10 +891,12 @@ ResumeState read_resume_state(const std::string& dir, const SuiteInfo& s, const 
       if (!inputs.contains(input) || inputs.at(input).get<std::string>() != hash)
         throw Error("holds a run made with another version of the " + input +
                     " (it changed since)");
-    for (const auto& [input, hash] : inputs.items())
+    for (const auto& item : inputs.items()) {
+      const std::string& input = item.key();  // a name, not a binding: lambdas capture it
       if (std::none_of(s.inputs.begin(), s.inputs.end(),
                        [&](const auto& i) { return i.first == input; }))
         throw Error("holds a run that read the " + input + ", which the suite no longer reads");
+    }
     complete = j.value("complete", true);
     runs = j.at("runs").get<long long>();
     state.seconds = j.at("seconds").get<double>();
