@@ -14,6 +14,7 @@
 #include "footfall/bench/suite.hpp"
 #include "png_test_support.hpp"
 #include "test_support.hpp"
+#include "tiny_suite.hpp"
 
 namespace footfall::bench {
 namespace {
@@ -21,15 +22,6 @@ namespace {
 namespace fs = std::filesystem;
 using footfall::testing::read_text;
 using footfall::testing::TempDir;
-
-/// Two generated kinds, two pairs each, three scorers: 12 runs.
-constexpr const char* kTinySuite = R"({"format": "footfall.suite", "version": 1, "name": "tiny",
-    "budget": {"max_steps": 150, "max_time_s": 60},
-    "scorers": ["hand", "zero", {"name": "rand", "type": "random"}],
-    "compare": ["hand", "zero"],
-    "terrains": [{"generate": {"kinds": ["flat", "stairs_up"], "difficulty": 0.3},
-                  "pairs": {"random": 2, "seed": 3, "start_box": [0.4, -0.2, 0.5, 0.2],
-                            "goal_box": [3.0, -0.3, 3.1, 0.3]}}]})";
 
 using ChartFn = std::string (*)(const SuiteInfo&, const std::vector<RunRow>&);
 const std::map<std::string, ChartFn> kChartFiles{{"success.png", success_plot_png},
@@ -66,7 +58,8 @@ std::string base64_decoded(std::string_view text) {
 class Charts : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    suite_ = std::make_unique<Suite>(parse_suite(kTinySuite, "", "tiny"));
+    suite_ =
+        std::make_unique<Suite>(parse_suite(footfall::bench::testing::tiny_suite(), "", "tiny"));
     info_ = std::make_unique<SuiteInfo>(SuiteInfo::of(*suite_));
     result_ = std::make_unique<BenchResult>(run_suite(*suite_, {.threads = 2}));
   }

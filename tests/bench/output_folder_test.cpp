@@ -15,11 +15,14 @@
 #include "footfall/bench/outputs.hpp"
 #include "footfall/bench/suite.hpp"
 #include "test_support.hpp"
+#include "tiny_suite.hpp"
 
 namespace footfall::bench {
 namespace {
 
 namespace fs = std::filesystem;
+using footfall::bench::testing::tiny_suite;
+using footfall::bench::testing::without_timings;
 using footfall::testing::expect_error;
 using footfall::testing::read_text;
 using footfall::testing::TempDir;
@@ -154,30 +157,6 @@ TEST(OutputFolder, AFolderOfOtherFilesIsRefused) {
   write_text(dir + "/bench.json", R"({"format": "other"})");
   EXPECT_FALSE(is_output_folder(dir));
   EXPECT_THROW(check_output_folder(dir, "option '--out'"), Error);
-}
-
-/// Two generated terrains, 12 runs (no files, no weights).
-std::string tiny_suite(const std::string& name = "tiny") {
-  return R"({"format": "footfall.suite", "version": 1, "name": ")" + name + R"(",
-    "budget": {"max_steps": 150, "max_time_s": 60},
-    "scorers": ["hand", "zero", {"name": "rand", "type": "random"}],
-    "compare": ["hand", "zero"],
-    "terrains": [{"generate": {"kinds": ["flat", "stairs_up"], "difficulty": 0.3},
-                  "pairs": {"random": 2, "seed": 3, "start_box": [0.4, -0.2, 0.5, 0.2],
-                            "goal_box": [3.0, -0.3, 3.1, 0.3]}}]})";
-}
-
-/// runs.csv without its timing columns.
-std::string without_timings(const std::string& csv) {
-  std::istringstream in(csv);
-  std::string line, out;
-  const std::size_t keep = csv_columns().size() - timing_columns().size();
-  while (std::getline(in, line)) {
-    std::size_t pos = 0;
-    for (std::size_t k = 0; k < keep; ++k) pos = line.find(',', pos) + 1;
-    out += line.substr(0, pos) + "\n";
-  }
-  return out;
 }
 
 TEST(OutputFolder, AFailedMergeLeavesNoFilesBehind) {

@@ -1,4 +1,5 @@
 #include "footfall/bench/suite.hpp"
+#include "tiny_suite.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,36 +17,14 @@
 namespace footfall::bench {
 namespace {
 
+using footfall::bench::testing::tiny_suite;
+using footfall::bench::testing::without_timings;
 using footfall::testing::expect_error;
 using footfall::testing::read_text;
 using footfall::testing::TempDir;
 using footfall::testing::write_text;
 
 const std::string kSuites = std::string(FOOTFALL_DATA_DIR) + "/suites";
-
-/// A small suite over two generated terrains (no files, no weights).
-std::string tiny_suite(const std::string& extra = "") {
-  return R"({"format": "footfall.suite", "version": 1, "name": "tiny",)" + extra + R"(
-    "budget": {"max_steps": 150, "max_time_s": 60},
-    "scorers": ["hand", "zero", {"name": "rand", "type": "random"}],
-    "compare": ["hand", "zero"],
-    "terrains": [{"generate": {"kinds": ["flat", "stairs_up"], "difficulty": 0.3},
-                  "pairs": {"random": 2, "seed": 3, "start_box": [0.4, -0.2, 0.5, 0.2],
-                            "goal_box": [3.0, -0.3, 3.1, 0.3]}}]})";
-}
-
-/// runs.csv without its timing columns.
-std::string without_timings(const std::string& csv) {
-  std::istringstream in(csv);
-  std::string line, out;
-  const std::size_t keep = csv_columns().size() - timing_columns().size();
-  while (std::getline(in, line)) {
-    std::size_t pos = 0;
-    for (std::size_t k = 0; k < keep; ++k) pos = line.find(',', pos) + 1;
-    out += line.substr(0, pos) + "\n";
-  }
-  return out;
-}
 
 TEST(Suite, ExpandsGeneratorsPairsAndScorers) {
   const Suite s = parse_suite(tiny_suite(), "", "tiny");
@@ -494,7 +473,7 @@ TEST(Bench, SameRowsForAnyThreadCountAndShardSplit) {
   expect_error([&] { merge_outputs({a, a}, m); }, {"given twice"});
   expect_error([&] { merge_outputs({dir.file("nothing")}, m); }, {"no bench.json"});
   const std::string other = dir.file("other");
-  const Suite s2 = parse_suite(tiny_suite(R"( "seeds": [2],)"), "", "tiny2");
+  const Suite s2 = parse_suite(tiny_suite("tiny", R"( "seeds": [2],)"), "", "tiny2");
   write_outputs(other, SuiteInfo::of(s2), run_suite(s2, {.shard = {2, 2}}), {2, 2}, 1);
   expect_error([&] { merge_outputs({a, other}, m); }, {"another suite"});
 }
