@@ -126,8 +126,9 @@ bool StepModel::shift_com(const std::array<Eigen::Vector3d, 4>& feet, Leg next_l
   // lower), the body crouches: the shallowest of the crouch levels that lets
   // every leg reach at `xy` is taken.
   const double nominal_z = next.stance.body.p_WB.z();
-  const double spread = height_spread(feet, config_.robot.max_step_height_m);
   const auto crouch_at = [&](const Eigen::Vector2d& xy) {
+    // Only reached when the nominal height fails: most candidates never pay.
+    const double spread = height_spread(feet, config_.robot.max_step_height_m);
     for (int k = 1; spread > 0.0 && k <= kCrouchLevels; ++k) {
       next.stance.body.p_WB.z() = nominal_z - spread * k / kCrouchLevels;
       if (reachable_at(xy) && solve_at(xy)) return true;
