@@ -12,6 +12,7 @@ option(FOOTFALL_WERROR "Treat compiler warnings as errors" OFF)
 option(FOOTFALL_BUILD_PYTHON "Build the Python module (pybind11)" ON)
 option(FOOTFALL_BUILD_CLI "Build the footfall command-line tool" ON)
 option(FOOTFALL_CHECK_HEADERS "Compile every public header on its own (tests/headers)" ON)
+option(FOOTFALL_TEST_CLUSTER "Run the documented Slurm job array on a one-node cluster (tests/cluster)" ON)
 option(FOOTFALL_BUILD_FUZZERS "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)

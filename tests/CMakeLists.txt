@@ -88,6 +88,16 @@ add_test(NAME cli_tests
 set_tests_properties(cli_tests PROPERTIES COST 1000
   ENVIRONMENT "FOOTFALL_CLI=$<TARGET_FILE:footfall>;FOOTFALL_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
 add_subdirectory(readme)
+# The Slurm job array of docs/benchmarks.md on a one-node cluster the test
+# starts (root only; skipped, saying why, elsewhere). Like the header check, a
+# property of the docs and the CLI: the sanitizer presets leave it to the first pass.
+if(FOOTFALL_TEST_CLUSTER)
+  add_test(NAME slurm_cluster
+           COMMAND ${FOOTFALL_PYTHON3} -m pytest -q -rs -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/cluster)
+  set_tests_properties(slurm_cluster PROPERTIES TIMEOUT 600 SKIP_REGULAR_EXPRESSION "SKIPPED"
+    ENVIRONMENT "FOOTFALL_CLI=$<TARGET_FILE:footfall>;FOOTFALL_DATA_DIR=${PROJECT_SOURCE_DIR}/data;FOOTFALL_DOCS=${PROJECT_SOURCE_DIR}/docs/benchmarks.md;PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}/cli")
+endif()
 # Each public header compiled on its own: a property of the sources, the same
 # in every build type, so the sanitizer presets leave it to the first pass.
 if(FOOTFALL_CHECK_HEADERS)
