@@ -217,23 +217,54 @@ HeightGrid read_ihmc_heightmap(const std::string& path) {
   const auto fail = [&](const std::string& what) -> void {
     throw Error("IHMC height map " + quote_name(path) + ": " + what);
   };
-  nlohmann::json doc = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  // IHMC's older serialisation wrote "cell_size_in_meters" twice, first for
+  // the xy resolution and then for the grid size. A JSON object keeps only
+  // the last of equal keys, so the message's values of that key are
+  // collected in order while it is parsed (depth 2: inside the message).
+  std::vector<nlohmann::json> cell_sizes;
+  bool cell_size_key = false;
+  const nlohmann::json::parser_callback_t collect =
+      [&](int depth, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+        if (depth == 2 && event == nlohmann::json::parse_event_t::key)
+          cell_size_key = parsed == "cell_size_in_meters";
+        else if (depth == 2 && event == nlohmann::json::parse_event_t::value && cell_size_key)
+          cell_sizes.push_back(parsed);
+        return true;
+      };
+  nlohmann::json doc = nlohmann::json::parse(text, collect, /*allow_exceptions=*/false);
   if (doc.is_discarded()) fail("not valid JSON");
   if (!doc.is_object() || doc.size() != 1)
     fail("expected one object keyed by the message type name");
   const nlohmann::json& m = doc.begin().value();
   if (!m.is_object()) fail("the message is not an object");
+  const auto finite = [&](const nlohmann::json& v, const std::string& key) {
+    if (!v.is_number()) fail("'" + key + "' is not a number");
+    const double x = v.get<double>();
+    if (!std::isfinite(x)) fail("'" + key + "' is not finite");
+    return x;
+  };
   const auto number = [&](const char* key) {
     if (!m.contains(key) || !m.at(key).is_number())
       fail(std::string("missing number '") + key + "'");
-    const double v = m.at(key).get<double>();
-    if (!std::isfinite(v)) fail(std::string("'") + key + "' is not finite");
-    return v;
+    return finite(m.at(key), key);
   };
-  const double res = number("xy_resolution");
-  const double size = number("grid_size_xy");
+  const bool older = !m.contains("xy_resolution") && !cell_sizes.empty();
+  if (older && cell_sizes.size() != 2)
+    fail("'cell_size_in_meters' appears " +
+         (cell_sizes.size() == 1 ? std::string("once")
+                                 : std::to_string(cell_sizes.size()) + " times") +
+         "; IHMC's older serialisation has it twice (the xy resolution, then the grid "
+         "size), and the current one has 'xy_resolution' and 'grid_size_xy' instead");
+  const double res =
+      older ? finite(cell_sizes[0], "cell_size_in_meters (1st)") : number("xy_resolution");
+  const double size =
+      older ? finite(cell_sizes[1], "cell_size_in_meters (2nd)") : number("grid_size_xy");
   const double cx = number("grid_center_x"), cy = number("grid_center_y");
-  const double ground = number("estimated_ground_height");
+  // Cells without a key are at the estimated ground height; an older file
+  // without one leaves them without data (no support).
+  const double ground = older && !m.contains("estimated_ground_height")
+                            ? std::numeric_limits<double>::quiet_NaN()
+                            : number("estimated_ground_height");
   if (!(res > 0.0)) fail("xy_resolution must be positive, got " + std::to_string(res));
   if (!(size > 0.0)) fail("grid_size_xy must be positive, got " + std::to_string(size));
   // N = 2·round(size / (2 res)) + 1 cells a side, checked before it is an integer.

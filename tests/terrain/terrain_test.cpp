@@ -330,6 +330,37 @@ TEST(Heightmap, BadIhmcFilesAreRefused) {
           "xy_resolution must be positive");
 }
 
+TEST(Heightmap, IhmcsOlderSerialisationReadsAsTheCurrentOne) {
+  // The older files write "cell_size_in_meters" twice: the resolution, then the grid size.
+  const TempDir dir;
+  const std::string cells =
+      R"("grid_center_x":0.5,"grid_center_y":-0.2,)"
+      R"("estimated_ground_height":-0.1,"keys":[0,12,40],"heights":[0.25,0.5,0.75]}})";
+  const std::string current = dir.file("current.json"), older = dir.file("older.json");
+  write_text(current, R"({"m":{"xy_resolution":0.1,"grid_size_xy":0.6,)" + cells);
+  write_text(older, R"({"m":{"cell_size_in_meters":0.1,"cell_size_in_meters":0.6,)" + cells);
+  const HeightGrid a = read_ihmc_heightmap(current), b = read_ihmc_heightmap(older);
+  EXPECT_EQ(b.geometry.nx, 7);
+  EXPECT_EQ(b.geometry.ny, 7);
+  EXPECT_DOUBLE_EQ(b.geometry.cell_m, 0.1);
+  EXPECT_EQ(b.geometry.origin_W, a.geometry.origin_W);
+  EXPECT_EQ(b.height_m, a.height_m);
+  EXPECT_FLOAT_EQ(b.at(5, 1), 0.5F);  // key 12 = 5 + 1 * 7
+
+  // Without an estimated ground height the unlisted cells have no data.
+  const std::string bare = dir.file("bare.json");
+  write_text(bare, R"({"m":{"cell_size_in_meters":0.1,"cell_size_in_meters":0.6,)"
+                   R"("grid_center_x":0,"grid_center_y":0,"keys":[3],"heights":[0.2]}})");
+  const HeightGrid c = read_ihmc_heightmap(bare);
+  EXPECT_FLOAT_EQ(c.at(3, 0), 0.2F);
+  EXPECT_TRUE(std::isnan(c.at(4, 0)));
+
+  const std::string once = dir.file("once.json");
+  write_text(once, R"({"m":{"cell_size_in_meters":0.1,"grid_center_x":0,"grid_center_y":0,)"
+                   R"("keys":[],"heights":[]}})");
+  expect_error([&] { (void)read_ihmc_heightmap(once); }, {once, "appears once", "twice"});
+}
+
 TEST(OctreeFile, ReportsTheOctomapVersionAndSummarisesAFile) {
   EXPECT_EQ(octomap_version().rfind("OctoMap 1.", 0), 0u);
   const OctreeInfo info = read_octree_info(kData + "/scans/geb079.bt");

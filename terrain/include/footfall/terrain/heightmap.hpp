@@ -50,7 +50,10 @@ void write_csv_heightmap(const std::string& path, const HeightGrid& heights);
 inline constexpr std::size_t kMaxIhmcCells = std::size_t{1} << 26;
 
 /// An IHMC height map (see data/README.md): a sparse 3 cm grid whose unlisted
-/// cells read as the estimated ground height.
+/// cells read as the estimated ground height. IHMC's older serialisation,
+/// which writes `cell_size_in_meters` twice (the xy resolution, then the grid
+/// size) where the current one has `xy_resolution` and `grid_size_xy`, is read
+/// too; without an `estimated_ground_height` its unlisted cells have no data.
 /// @throws Error naming the file for bad JSON or fields, keys off the grid,
 /// or a grid over kMaxIhmcCells.
 HeightGrid read_ihmc_heightmap(const std::string& path);
