@@ -24,6 +24,7 @@ add_library(footfall_planners SHARED
   src/footstep_search.cpp
   src/plan_body_path.cpp
   src/plan_drawing.cpp
+  src/plan_export.cpp
   src/plan_io.cpp
   src/plan_refusal.cpp
   src/plan_start.cpp

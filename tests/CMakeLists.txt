@@ -57,7 +57,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 add_executable(footfall_planners_tests planners/ompl_info_test.cpp planners/footstep_planner_test.cpp
                planners/body_feasibility_test.cpp planners/connectivity_test.cpp
                planners/footstep_search_test.cpp planners/plan_drawing_test.cpp
-               planners/recorded_plans_test.cpp)
+               planners/recorded_plans_test.cpp planners/plan_export_test.cpp)
 target_link_libraries(footfall_planners_tests PRIVATE footfall::planners footfall::terrain
                       footfall_test_support nlohmann_json::nlohmann_json GTest::gtest_main
                       PkgConfig::CAIRO footfall_warnings)

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "footfall/error.hpp"
 #include "footfall/io/atomic_file.hpp"
 
 namespace footfall::planners {
@@ -56,8 +57,22 @@ std::string plan_to_json(const PlanResult& p, const PlanRequest& q) {
   return j.dump(1) + "\n";
 }
 
-void save_plan(const std::string& path, const PlanResult& plan, const PlanRequest& request) {
-  io::write_file_atomic(path, plan_to_json(plan, request));
+std::string plan_text(PlanFormat format, const PlanResult& plan, const PlanRequest& request,
+                      const StepTiming& timing) {
+  switch (format) {
+    case PlanFormat::kFootfall:
+      return plan_to_json(plan, request);
+    case PlanFormat::kIhmc:
+      return plan_to_ihmc_steps(plan, timing);
+    case PlanFormat::kCsv:
+      return plan_to_footstep_csv(plan);
+  }
+  throw Error("unknown plan format");
+}
+
+void save_plan(const std::string& path, const PlanResult& plan, const PlanRequest& request,
+               PlanFormat format, const StepTiming& timing) {
+  io::write_file_atomic(path, plan_text(format, plan, request, timing));
 }
 
 }  // namespace footfall::planners

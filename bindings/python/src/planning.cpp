@@ -10,6 +10,7 @@
 #include "footfall/learning/weights_io.hpp"
 #include "footfall/name_table.hpp"
 #include "footfall/planners/footstep_planner.hpp"
+#include "footfall/planners/plan_io.hpp"
 
 namespace footfall::python {
 
@@ -220,7 +221,24 @@ void define_planning(py::module_& m) {
           [](const PlanResult& r, const PyPlanRequest& q) {
             return planners::plan_to_json(r, q.to_cpp());
           },
-          py::arg("result"), py::arg("request"), "The plan as footfall.plan JSON text.");
+          py::arg("result"), py::arg("request"), "The plan as footfall.plan JSON text.")
+      .def_static(
+          "to_ihmc_steps",
+          [](const PlanResult& r, double shift_s, double swing_s, double ground_clearance_m) {
+            return planners::plan_to_ihmc_steps(r, {shift_s, swing_s, ground_clearance_m});
+          },
+          py::arg("result"), py::kw_only(), py::arg("shift_s") = planners::StepTiming{}.shift_s,
+          py::arg("swing_s") = planners::StepTiming{}.swing_s,
+          py::arg("ground_clearance_m") = planners::StepTiming{}.ground_clearance_m,
+          "The steps after the start stance as IHMC's QuadrupedTimedStepListMessage JSON: "
+          "each swing follows a COM shift of shift_s and lasts swing_s seconds; a negative "
+          "ground_clearance_m leaves the swing height to the controller. ValueError for a "
+          "time that is not positive.")
+      .def_static(
+          "to_footstep_csv", [](const PlanResult& r) { return planners::plan_to_footstep_csv(r); },
+          py::arg("result"),
+          "Every footstep as CSV (step_index, leg, x, y, z, normal_x, normal_y, normal_z; the "
+          "start stance is step 0).");
 
   m.def(
       "save_plan_picture",
