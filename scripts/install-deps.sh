@@ -9,6 +9,7 @@ packages=(
   nlohmann-json3-dev zlib1g-dev libcairo2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   pybind11-dev python3-dev python3-minimal python3-pytest python3-numpy python3-matplotlib
+  python3-venv python3-pip python3-setuptools python3-wheel
   ompl-demos clang-format clang-tidy clang libclang-rt-14-dev
   slurm-wlm munge
 )

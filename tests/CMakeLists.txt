@@ -111,7 +111,7 @@ if(FOOTFALL_BUILD_PYTHON)
            COMMAND ${FOOTFALL_PYTHON3} -m pytest -q -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python_tests PROPERTIES ENVIRONMENT
-    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;FOOTFALL_CLI=$<TARGET_FILE:footfall>;FOOTFALL_DATA_DIR=${PROJECT_SOURCE_DIR}/data;README=${PROJECT_SOURCE_DIR}/README.md")
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;FOOTFALL_CLI=$<TARGET_FILE:footfall>;FOOTFALL_DATA_DIR=${PROJECT_SOURCE_DIR}/data;README=${PROJECT_SOURCE_DIR}/README.md;FOOTFALL_BUILD_DIR=${PROJECT_BINARY_DIR}")
 endif()
 
 # The installed package, used from outside: install into a fresh prefix, then

@@ -24,16 +24,27 @@ pybind11_add_module(footfall_python MODULE
 )
 set_target_properties(footfall_python PROPERTIES OUTPUT_NAME _footfall
                       LIBRARY_OUTPUT_DIRECTORY ${FOOTFALL_PYTHON_DIR}
-                      INSTALL_RPATH "$ORIGIN/../../..")
+                      # the libraries where CMake installs them (<libdir>), or beside
+                      # the module, where a wheel (setup.py) puts them
+                      INSTALL_RPATH "$ORIGIN/../../..;$ORIGIN")
 target_link_libraries(footfall_python PRIVATE footfall::core footfall::terrain footfall::planners
                       footfall::bench
                       footfall_warnings)
 target_compile_definitions(footfall_python PRIVATE
   FOOTFALL_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-foreach(f __init__.py plot.py)
+set(FOOTFALL_PYTHON_FILES __init__.py plot.py py.typed)
+foreach(f ${FOOTFALL_PYTHON_FILES})
   configure_file(footfall/${f} ${FOOTFALL_PYTHON_DIR}/${f} COPYONLY)
 endforeach()
+# The type stub comes from the built module itself (its pybind11 signatures).
+add_custom_command(TARGET footfall_python POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python
+          ${FOOTFALL_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/make_stubs.py
+          ${FOOTFALL_PYTHON_DIR}/_footfall.pyi
+  COMMENT "Writing the type stub _footfall.pyi" VERBATIM)
 
 set(FOOTFALL_PYTHON_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages/footfall)
 install(TARGETS footfall_python LIBRARY DESTINATION ${FOOTFALL_PYTHON_INSTALL_DIR})
-install(FILES footfall/__init__.py footfall/plot.py DESTINATION ${FOOTFALL_PYTHON_INSTALL_DIR})
+list(TRANSFORM FOOTFALL_PYTHON_FILES PREPEND footfall/ OUTPUT_VARIABLE FOOTFALL_PYTHON_SOURCES)
+install(FILES ${FOOTFALL_PYTHON_SOURCES} ${FOOTFALL_PYTHON_DIR}/_footfall.pyi
+        DESTINATION ${FOOTFALL_PYTHON_INSTALL_DIR})

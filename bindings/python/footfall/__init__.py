@@ -11,15 +11,27 @@ are (ny, nx) with row 0 at minimum y and column 0 at minimum x, in and out.
     result = footfall.FootstepPlanner().plan(request)
 """
 
-from ._footfall import *  # noqa: F401,F403
-from ._footfall import __version__  # noqa: F401
+try:
+    import numpy  # noqa: F401  (the module's arrays are numpy arrays)
+except ImportError as e:
+    import sys
+
+    raise ImportError(
+        "footfall needs numpy, which this interpreter (%s) cannot import: install it "
+        "(Debian: apt-get install python3-numpy; or pip install numpy), or use the "
+        "interpreter footfall was built for, Debian's /usr/bin/python3" % sys.executable) from e
+
+from ._footfall import *  # noqa: F401,F403,E402
+from ._footfall import __version__  # noqa: F401,E402
 
 
 def data_path(relative=""):
     """A path under footfall's data folder (suites, terrains, weights):
-    ``$FOOTFALL_DATA_DIR``, else the installed ``<prefix>/share/footfall``,
+    ``$FOOTFALL_DATA_DIR``, else the ``data`` folder inside the package (as
+    ``pip install .`` installs it), else the installed ``<prefix>/share/footfall``,
     else the source tree's ``data/`` the module was built from."""
     import os
+    from importlib import resources
     from pathlib import Path
 
     from ._footfall import _source_data_dir
@@ -27,7 +39,13 @@ def data_path(relative=""):
     if os.environ.get("FOOTFALL_DATA_DIR"):
         root = Path(os.environ["FOOTFALL_DATA_DIR"])
     else:
+        packaged = Path(str(resources.files(__name__) / "data"))
         here = Path(__file__).resolve().parents  # <prefix>/lib/python3/dist-packages/footfall
         installed = here[4] / "share" / "footfall" if len(here) > 4 else None
-        root = installed if installed and installed.is_dir() else Path(_source_data_dir)
+        if packaged.is_dir():
+            root = packaged
+        elif installed and installed.is_dir():
+            root = installed
+        else:
+            root = Path(_source_data_dir)
     return str(root / relative)
