@@ -51,6 +51,7 @@
 #include "footfall/planners/footstep_search.hpp"
 #include "footfall/planners/ompl_info.hpp"
 #include "footfall/planners/plan_drawing.hpp"
+#include "footfall/planners/plan_export.hpp"
 #include "footfall/planners/plan_io.hpp"
 #include "footfall/planners/plan_request.hpp"
 #include "footfall/planners/plan_status.hpp"
