@@ -41,7 +41,7 @@ struct Case {
   const char* robot;
   TerrainKind kind;
   double difficulty;
-  const char* scorer;  ///< "hand" or "learned" (data/weights/navigation.json)
+  const char* scorer;  ///< "hand-simple" or "learned" (data/weights/navigation.json)
   FootstepSearchKind search;
   double goal_y{0.0};
   const char* shipped{nullptr};  ///< a map under data/terrains/ instead of a generated one
@@ -51,23 +51,24 @@ struct Case {
 
 // Which of these the crouch (c3eba89) changed, and why: docs/planning.md.
 const std::vector<Case> kCases{
-    {"small", TerrainKind::kFlat, 0.3, "hand", FootstepSearchKind::kGreedy, 0.5},
+    {"small", TerrainKind::kFlat, 0.3, "hand-simple", FootstepSearchKind::kGreedy, 0.5},
     {"small", TerrainKind::kRough, 0.5, "learned", FootstepSearchKind::kLookahead},
-    {"small", TerrainKind::kStairsUp, 0.6, "hand", FootstepSearchKind::kLookahead},
+    {"small", TerrainKind::kStairsUp, 0.6, "hand-simple", FootstepSearchKind::kLookahead},
     {"small", TerrainKind::kStairsUp, 0.6, "learned", FootstepSearchKind::kGreedy},
     {"small", TerrainKind::kSteppingStones, 0.3, "learned", FootstepSearchKind::kLookahead},
-    {"small", TerrainKind::kSteppingStones, 0.3, "hand", FootstepSearchKind::kGreedy},
-    {"small", TerrainKind::kGaps, 0.5, "hand", FootstepSearchKind::kGreedy},
-    {"small", TerrainKind::kRisers, 1.0, "hand", FootstepSearchKind::kLookahead, 0.0, nullptr, 0.9},
-    {"small", TerrainKind::kBlocks, 0.6, "hand", FootstepSearchKind::kLookahead, 0.0,
+    {"small", TerrainKind::kSteppingStones, 0.3, "hand-simple", FootstepSearchKind::kGreedy},
+    {"small", TerrainKind::kGaps, 0.5, "hand-simple", FootstepSearchKind::kGreedy},
+    {"small", TerrainKind::kRisers, 1.0, "hand-simple", FootstepSearchKind::kLookahead, 0.0,
+     nullptr, 0.9},
+    {"small", TerrainKind::kBlocks, 0.6, "hand-simple", FootstepSearchKind::kLookahead, 0.0,
      "terrains/generated/blocks_d06.bt"},
     {"medium", TerrainKind::kFlat, 0.3, "learned", FootstepSearchKind::kGreedy},
-    {"medium", TerrainKind::kRough, 0.5, "hand", FootstepSearchKind::kLookahead},
+    {"medium", TerrainKind::kRough, 0.5, "hand-simple", FootstepSearchKind::kLookahead},
     {"medium", TerrainKind::kStairsUp, 0.4, "learned", FootstepSearchKind::kLookahead},
     {"medium", TerrainKind::kStairsDown, 0.6, "learned", FootstepSearchKind::kLookahead},
-    {"medium", TerrainKind::kPlatforms, 0.5, "hand", FootstepSearchKind::kLookahead, 0.0, nullptr,
-     0.9},
-    {"medium", TerrainKind::kBlocks, 1.0, "hand", FootstepSearchKind::kGreedy},
+    {"medium", TerrainKind::kPlatforms, 0.5, "hand-simple", FootstepSearchKind::kLookahead, 0.0,
+     nullptr, 0.9},
+    {"medium", TerrainKind::kBlocks, 1.0, "hand-simple", FootstepSearchKind::kGreedy},
 };
 
 std::string name_of(const Case& c) {

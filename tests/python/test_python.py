@@ -86,7 +86,7 @@ def test_train_with_progress_and_walk(tmp_path):
     with pytest.raises(ValueError, match="needs weights"):
         footfall.walk(scorer="learned")
     # Scorers by name: the names are the library's table, and an unknown one lists them all.
-    assert footfall.scorer_names == ["learned", "hand", "zero", "random"]
+    assert footfall.scorer_names == ["learned", "hand", "zero", "random", "hand-simple"]
     with pytest.raises(ValueError, match="unknown scorer 'oracle'") as bad:
         footfall.walk(scorer="oracle")
     assert all(name in str(bad.value) for name in footfall.scorer_names)

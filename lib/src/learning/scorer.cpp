@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "footfall/error.hpp"
 #include "footfall/learning/weights_io.hpp"
@@ -13,7 +14,8 @@ namespace footfall {
 
 namespace {
 constexpr NameTable<PolicyTarget, 2> kTargets{"policy target", {"afterstate", "value-only"}};
-constexpr NameTable<ScorerKind, 4> kScorerKinds{"scorer", {"learned", "hand", "zero", "random"}};
+constexpr NameTable<ScorerKind, 5> kScorerKinds{
+    "scorer", {"learned", "hand", "zero", "random", "hand-simple"}};
 
 /// The learned scorer holding its weights.
 class OwningLearnedScorer final : public Scorer {
@@ -46,7 +48,9 @@ std::shared_ptr<const Scorer> make_scorer(ScorerKind kind,
       if (!weights) throw Error("scorer '" + std::string(to_string(kind)) + "' needs weights");
       return std::make_shared<OwningLearnedScorer>(std::move(weights));
     case ScorerKind::kHand:
-      return std::make_shared<HandTunedScorer>(robot);
+      return std::make_shared<HandTunedScorer>(robot, terrain_hand_weights(), kind);
+    case ScorerKind::kHandSimple:
+      return std::make_shared<HandTunedScorer>(robot, HandTunedWeights{}, kind);
     case ScorerKind::kZero:
       return std::make_shared<ZeroScorer>();
     case ScorerKind::kRandom:
@@ -73,8 +77,40 @@ double LearnedScorer::do_score(const State& /*from*/, const Transition& t) const
 
 double ZeroScorer::do_score(const State& /*from*/, const Transition& t) const { return t.reward; }
 
-HandTunedScorer::HandTunedScorer(const RobotModel& robot, HandTunedWeights weights)
-    : robot_(robot), w_(weights) {}
+void HandTunedWeights::validate() const {
+  const std::pair<const char*, double> all[] = {{"margin", margin},
+                                                {"progress", progress},
+                                                {"direction", direction},
+                                                {"stance", stance},
+                                                {"fall", fall}};
+  for (const auto& [name, v] : all)
+    if (!std::isfinite(v)) throw Error(std::string("hand weights: ") + name + " is not finite");
+  const std::pair<const char*, double> terrain[] = {
+      {"slope", slope},           {"roughness", roughness},     {"edge", edge},
+      {"edge_cap_m", edge_cap_m}, {"step_height", step_height}, {"reach_slack", reach_slack}};
+  for (const auto& [name, v] : terrain)
+    if (!std::isfinite(v) || v < 0.0)
+      throw Error(std::string("hand weights: ") + name + " must be finite and >= 0");
+}
+
+HandTunedWeights terrain_hand_weights() {
+  // Stage 2's "edge 5 + reach slack 1 + roughness 20" of benchmarks/hand_sweep.cpp;
+  // slope and step height made the validation suite worse at every weight tried.
+  HandTunedWeights w;
+  w.roughness = 20.0;
+  w.edge = 5.0;
+  w.edge_cap_m = 0.08;
+  w.reach_slack = 1.0;
+  return w;
+}
+
+HandTunedScorer::HandTunedScorer(const RobotModel& robot, HandTunedWeights weights, ScorerKind kind)
+    : robot_(robot), w_(weights), kind_(kind) {
+  w_.validate();
+  if (kind != ScorerKind::kHand && kind != ScorerKind::kHandSimple)
+    throw Error("HandTunedScorer: kind '" + std::string(to_string(kind)) +
+                "' is not a hand-tuned scorer");
+}
 
 double HandTunedScorer::do_score(const State& from, const Transition& t) const {
   const State& s = t.next;
@@ -85,6 +121,12 @@ double HandTunedScorer::do_score(const State& from, const Transition& t) const {
   const double progress = s.path.arclength_m - from.path.arclength_m;
   double score = w_.margin * s.support.margin_m + w_.progress * progress -
                  w_.direction * (s.e1_m + s.e2_rad) - w_.stance * stance;
+  // The foot just placed is the one `from` lifted.
+  const FootGround& g = s.ground[index(from.stance.next_leg)];
+  score += -w_.slope * g.slope_rad - w_.roughness * g.roughness_m +
+           w_.edge * std::min(static_cast<double>(g.edge_distance_m), w_.edge_cap_m) -
+           w_.step_height * std::abs(s.step_dz_m) / robot_.max_step_height_m +
+           w_.reach_slack * s.reach_slack;
   if (t.outcome == StepOutcome::kFall) score += w_.fall;
   return score;
 }

@@ -20,10 +20,11 @@ struct WeightsFile;
 /// type, Python's `scorer=`. A new scorer is one enumerator, its name in the
 /// table (scorer.cpp) and its case in make_scorer.
 enum class ScorerKind : std::uint8_t {
-  kLearned,  ///< the TD(0)-learned value (needs weights)
-  kHand,     ///< the hand-tuned footstep cost
-  kZero,     ///< the immediate reward only
-  kRandom,   ///< every feasible action alike: the seeded tie-break picks
+  kLearned,     ///< the TD(0)-learned value (needs weights)
+  kHand,        ///< the hand-tuned footstep cost with its terrain terms
+  kZero,        ///< the immediate reward only
+  kRandom,      ///< every feasible action alike: the seeded tie-break picks
+  kHandSimple,  ///< the hand-tuned cost without terrain terms (footfall's first `hand`)
 };
 std::string_view to_string(ScorerKind kind);
 /// @throws Error "unknown scorer '<name>' (expected …)", listing every name.
@@ -84,28 +85,52 @@ class ZeroScorer final : public Scorer {
 };
 
 /// The weights of the hand-tuned footstep cost (higher score is better).
+/// The defaults are the cost without terrain terms (`hand-simple`, and the
+/// report reproduction's hand-tuned strategy); terrain_hand_weights() adds
+/// the terrain terms (`hand`).
 struct HandTunedWeights {
   double margin{10.0};     ///< per metre of stability margin of the next triangle
   double progress{2.0};    ///< per metre of COM progress along the path
   double direction{10.0};  ///< per unit of e1 [m] + e2 [rad]
   double stance{3.0};      ///< per metre of mean foot distance from under its hip
   double fall{-100.0};     ///< added on a fall
+  // Terrain terms, all read at the foot just placed (zero: no such term).
+  double slope{0.0};        ///< per radian of ground slope under it (subtracted)
+  double roughness{0.0};    ///< per metre of ground roughness under it (subtracted)
+  double edge{0.0};         ///< per metre of edge distance under it, up to edge_cap_m (added)
+  double edge_cap_m{0.0};   ///< edge distance beyond which a foothold counts as far [m]
+  double step_height{0.0};  ///< per unit of |Δz| / max_step_height_m of the step (subtracted)
+  double reach_slack{0.0};  ///< per unit of reach slack of the stance (added)
+
+  /// @throws Error naming the first field that is not finite, or a terrain
+  /// weight or edge_cap_m below zero.
+  void validate() const;
 };
+
+/// The terrain-aware weights of the `hand` scorer, chosen by the sweep on
+/// the validation suite (docs/learning.md: the command and the table).
+HandTunedWeights terrain_hand_weights();
 
 /// A classic engineered footstep cost: margin, progress, direction errors and
 /// a stance term (each foot's horizontal distance from under its hip), which
-/// keeps a progress-seeking scorer from outrunning its reach.
+/// keeps a progress-seeking scorer from outrunning its reach; with terrain
+/// weights, also the slope, roughness and edge distance under the foot just
+/// placed, the height of its step and the stance's reach slack.
 class HandTunedScorer final : public Scorer {
  public:
-  HandTunedScorer(const RobotModel& robot, HandTunedWeights weights = {});
+  /// `kind` is the name it answers to: kHandSimple (default weights) or kHand.
+  /// @throws Error when the weights are invalid or `kind` is not a hand kind.
+  HandTunedScorer(const RobotModel& robot, HandTunedWeights weights = {},
+                  ScorerKind kind = ScorerKind::kHandSimple);
 
  protected:
   double do_score(const State& from, const Transition& t) const override;
-  std::string_view do_name() const override { return to_string(ScorerKind::kHand); }
+  std::string_view do_name() const override { return to_string(kind_); }
 
  private:
   RobotModel robot_;
   HandTunedWeights w_;
+  ScorerKind kind_;
 };
 
 /// Every feasible action scores the same: the policy's seeded tie-break
@@ -117,7 +142,8 @@ class RandomScorer final : public Scorer {
 };
 
 /// The one scorer factory. kLearned holds `weights` (shared, so the scorer
-/// stays valid when the caller lets them go); kHand is tuned for `robot`.
+/// stays valid when the caller lets them go); kHand and kHandSimple are tuned
+/// for `robot`.
 /// @throws Error for kLearned without weights.
 [[nodiscard]] std::shared_ptr<const Scorer> make_scorer(ScorerKind kind,
                                                         std::shared_ptr<const WeightsFile> weights,
