@@ -31,6 +31,10 @@ target_link_libraries(footfall_bench
   PUBLIC footfall::core footfall::terrain footfall::planners
   PRIVATE nlohmann_json::nlohmann_json PkgConfig::CAIRO footfall_warnings)
 
+# The sweep that chose the hand-tuned scorer's terrain weights (docs/learning.md).
+add_executable(footfall_hand_sweep hand_sweep.cpp)
+target_link_libraries(footfall_hand_sweep PRIVATE footfall::bench footfall_warnings)
+
 # Google Benchmark micro-benchmarks: one target, `footfall_microbench`.
 if(FOOTFALL_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

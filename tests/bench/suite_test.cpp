@@ -389,6 +389,32 @@ TEST(Suite, LookaheadAndMapSizeAreRead) {
   }
 }
 
+// The validation suite, where weights are chosen, shares no terrain and no
+// start-goal pair with any other shipped suite.
+TEST(Suite, TheValidationSuiteSharesNoTerrainOrPairWithAnyOtherSuite) {
+  const Suite v = load_suite(kSuites + "/validation.json");
+  const Suite scorers = load_suite(kSuites + "/scorers.json");
+  EXPECT_EQ(v.lookahead_steps, scorers.lookahead_steps);
+  EXPECT_EQ(v.run_count() / v.scorers.size(), scorers.run_count() / scorers.scorers.size());
+  int others = 0;
+  for (const auto& e : std::filesystem::directory_iterator(kSuites)) {
+    if (e.path().extension() != ".json" || e.path().filename() == "validation.json") continue;
+    ++others;
+    const Suite o = load_suite(e.path().string());
+    for (const TerrainCase& a : v.terrains) {
+      ASSERT_TRUE(a.generator.has_value()) << a.name;
+      for (const TerrainCase& b : o.terrains) {
+        if (b.generator) {
+          EXPECT_NE(a.generator->seed, b.generator->seed) << a.name << " " << b.name;
+        }
+        for (const StartGoal& p : a.pairs)
+          for (const StartGoal& q : b.pairs) EXPECT_NE(p.start, q.start) << a.name << " " << b.name;
+      }
+    }
+  }
+  EXPECT_GE(others, 5);
+}
+
 TEST(Suite, ShardsParseAndPartitionTheRuns) {
   const Shard s = parse_shard("2/3");
   EXPECT_EQ(s.index, 2);
