@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "footfall/learning/features.hpp"
@@ -155,6 +156,25 @@ BENCHMARK(BM_GreedyStep)
     ->Arg(static_cast<int>(ComRule::kFixed))
     ->Arg(static_cast<int>(ComRule::kIncentre))
     ->Unit(benchmark::kMicrosecond);
+
+/// Training as the report experiment trains (issue 16's fast-training
+/// target: ≤ 1 s): 100 TD(0) trajectories on flat ground from W = 0, the
+/// default options (seed35, α 0.05, ε 0.1, step cap 1000), seed 1, under
+/// the incentre rule. Reports the transitions one run takes.
+void BM_Train100Flat(benchmark::State& state) {
+  const StepModel model = bench_model(ComRule::kIncentre);
+  TrainOptions t;
+  t.trajectories = 100;
+  t.seed = 1;
+  std::int64_t transitions = 0;
+  for (auto _ : state) {
+    const TrainResult r = train_td0(model, t);
+    benchmark::DoNotOptimize(r.value.weights().data());
+    transitions = r.transitions;
+  }
+  state.counters["transitions"] = static_cast<double>(transitions);
+}
+BENCHMARK(BM_Train100Flat)->Unit(benchmark::kMillisecond);
 
 /// One `refine` solve (SLSQP from the incentre) for the stance after a foot
 /// landed, 40 steps into a learned walk under `refine`.
