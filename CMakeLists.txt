@@ -36,12 +36,13 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # component's include/. Internal helpers live in lib/internal/ instead.
 set(FOOTFALL_PUBLIC_INCLUDE_DIRS ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/lib/include
     ${PROJECT_SOURCE_DIR}/terrain/include ${PROJECT_SOURCE_DIR}/planners/include
-    ${PROJECT_SOURCE_DIR}/benchmarks/suite/include)
+    ${PROJECT_SOURCE_DIR}/benchmarks/suite/include ${PROJECT_SOURCE_DIR}/experiments/include)
 
 add_subdirectory(lib)
 add_subdirectory(terrain)
 add_subdirectory(planners)
 add_subdirectory(benchmarks)  # the suite library always; micro-benchmarks by option
+add_subdirectory(experiments)
 add_subdirectory(bindings)
 
 if(FOOTFALL_BUILD_TESTS)
@@ -60,21 +61,24 @@ add_library(footfall::footfall ALIAS footfall_all)
 target_include_directories(footfall_all INTERFACE  # the umbrella header footfall/footfall.hpp
                            $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(footfall_all INTERFACE footfall_core footfall_terrain footfall_planners
-                      footfall_bench)
+                      footfall_bench footfall_experiments)
 set_target_properties(footfall_core PROPERTIES EXPORT_NAME core)
 set_target_properties(footfall_terrain PROPERTIES EXPORT_NAME terrain)
 set_target_properties(footfall_planners PROPERTIES EXPORT_NAME planners)
 set_target_properties(footfall_bench PROPERTIES EXPORT_NAME bench)
+set_target_properties(footfall_experiments PROPERTIES EXPORT_NAME experiments)
 set_target_properties(footfall_all PROPERTIES EXPORT_NAME footfall)
 # Installed libraries find each other beside themselves ($ORIGIN), and their
 # non-system dependencies (an OMPL under /opt, say) where they were linked, so
 # a program in any prefix that links only footfall::planners starts without
 # LD_LIBRARY_PATH. The tool and the Python module set their own RUNPATH.
 set_target_properties(footfall_core footfall_terrain footfall_planners footfall_bench
+                      footfall_experiments
                       PROPERTIES INSTALL_RPATH "$ORIGIN" INSTALL_RPATH_USE_LINK_PATH ON)
 
 set(FOOTFALL_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/footfall)
-install(TARGETS footfall_core footfall_terrain footfall_planners footfall_bench footfall_all
+install(TARGETS footfall_core footfall_terrain footfall_planners footfall_bench
+                footfall_experiments footfall_all
         EXPORT footfallTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

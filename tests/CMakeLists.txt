@@ -66,6 +66,12 @@ target_compile_definitions(footfall_planners_tests PRIVATE
   FOOTFALL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 gtest_discover_tests(footfall_planners_tests DISCOVERY_TIMEOUT 60)
 
+add_executable(footfall_experiments_tests experiments/generated_map_test.cpp
+               experiments/terrain_walks_test.cpp experiments/navigation_training_test.cpp)
+target_link_libraries(footfall_experiments_tests PRIVATE footfall::experiments
+                      GTest::gtest_main footfall_warnings)
+gtest_discover_tests(footfall_experiments_tests DISCOVERY_TIMEOUT 60)
+
 add_executable(footfall_bench_tests bench/suite_test.cpp bench/suite_keys_test.cpp
                                    bench/output_folder_test.cpp bench/charts_test.cpp)
 target_link_libraries(footfall_bench_tests PRIVATE footfall::bench footfall_test_support

@@ -60,3 +60,8 @@
 #include "footfall/bench/outputs.hpp"
 #include "footfall/bench/stats.hpp"
 #include "footfall/bench/suite.hpp"
+
+// footfall::experiments
+#include "footfall/experiments/generated_map.hpp"
+#include "footfall/experiments/navigation_training.hpp"
+#include "footfall/experiments/terrain_walks.hpp"

@@ -33,8 +33,8 @@ endforeach()
 # LD_LIBRARY_PATH or hint directories.
 file(GLOB libraries ${prefix}/${LIBDIR}/libfootfall_*.so)
 list(LENGTH libraries count)
-if(NOT count EQUAL 4)
-  message(FATAL_ERROR "expected 4 installed footfall libraries, found ${count}: ${libraries}")
+if(NOT count EQUAL 5)  # core, terrain, planners, bench, experiments
+  message(FATAL_ERROR "expected 5 installed footfall libraries, found ${count}: ${libraries}")
 endif()
 file(GET_RUNTIME_DEPENDENCIES LIBRARIES ${libraries} EXECUTABLES ${prefix}/bin/footfall
      RESOLVED_DEPENDENCIES_VAR resolved UNRESOLVED_DEPENDENCIES_VAR unresolved)

@@ -26,5 +26,6 @@ void define_terrain(py::module_& m);   // Terrain: load, generate, info, sample
 void define_learning(py::module_& m);  // features, training, weights, scorers, walks
 void define_planning(py::module_& m);  // FootstepPlanner, PlanRequest, PlanResult
 void define_bench(py::module_& m);     // Suite, run_suite, BenchResult, merge_bench, read_runs
+void define_experiments(py::module_& m);  // the terrain-kinds runs, navigation training
 
 }  // namespace footfall::python

@@ -14,5 +14,6 @@ PYBIND11_MODULE(_footfall, m) {
   footfall::python::define_learning(m);
   footfall::python::define_planning(m);
   footfall::python::define_bench(m);
+  footfall::python::define_experiments(m);
   m.attr("_source_data_dir") = FOOTFALL_SOURCE_DATA_DIR;
 }
