@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake g++ git pkg-config
   libeigen3-dev libcgal-dev libompl-dev libnlopt-dev liboctomap-dev
-  nlohmann-json3-dev zlib1g-dev libcairo2-dev
+  nlohmann-json3-dev zlib1g-dev libcairo2-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   pybind11-dev python3-dev python3-minimal python3-pytest python3-numpy python3-matplotlib
   ompl-demos clang-format clang-tidy clang libclang-rt-14-dev

@@ -1,5 +1,7 @@
 # The `footfall` command-line tool.
 find_package(nlohmann_json 3 REQUIRED)
+# Header-only; Debian ships its CMake package in /usr/share/cmake/CLI11.
+find_package(CLI11 2.1 CONFIG REQUIRED)
 
 add_executable(footfall
   main.cpp
@@ -9,17 +11,18 @@ add_executable(footfall
   progress.cpp
   run_inputs.cpp
   model_options.cpp
-  navigation.cpp
+  data_files.cpp
   report_table.cpp
   plan_command.cpp
   terrain_command.cpp
-  terrain_walks.cpp
+  scorer_comparison.cpp
+  terrain_walks_table.cpp
   train_command.cpp
   walk_command.cpp
 )
 target_link_libraries(footfall PRIVATE footfall::core footfall::terrain footfall::planners
-                      footfall::bench
-                      nlohmann_json::nlohmann_json footfall_warnings)
+                      footfall::bench footfall::experiments
+                      nlohmann_json::nlohmann_json CLI11::CLI11 footfall_warnings)
 set_target_properties(footfall PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 # Where `footfall plan --scorer learned` finds data/weights when neither
 # FOOTFALL_DATA_DIR nor an installed share/footfall is there.

@@ -8,11 +8,11 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "data_files.hpp"
 #include "footfall/bench/outputs.hpp"
 #include "footfall/bench/suite.hpp"
 #include "footfall/error.hpp"
 #include "interrupt.hpp"
-#include "navigation.hpp"
 #include "progress.hpp"
 
 namespace footfall::cli {
@@ -35,7 +35,7 @@ Args bench_args() {
            "(data/suites/NAME.json)",
            "default"},
           {"out", "DIR", "output folder (created)", ""},
-          {"threads", "N", "worker threads", "2"},
+          {"threads", "N", "worker threads", "2", whole(1, 256)},
           {"shard", "K/N", "run only shard K of N (runs whose id is K-1 mod N)", "1/1"},
           {"no-pictures", "", "skip the plan pictures (the plots are still drawn)", ""},
           {"quiet", "", "no progress output", ""},
@@ -102,7 +102,7 @@ int bench_command(std::span<char* const> argv) {
   const bench::Suite suite = bench::load_suite(suite_path(a.str("suite")));
   bench::check_run_count(suite);
   bench::BenchOptions o;
-  o.threads = static_cast<int>(a.integer("threads", 1, 256));
+  o.threads = static_cast<int>(a.integer("threads"));
   o.shard = bench::parse_shard(a.str("shard"));
   o.pictures = !a.flag("no-pictures");
   const std::string out = a.str("out");

@@ -17,19 +17,40 @@ constexpr double kFlatPathLength_m = 1000.0;
 constexpr double kEdgeInset_m = 0.4;  // default start and goal distance from the map's x edges
 }  // namespace
 
+OptionSpec robot_option(const std::string& default_robot) {
+  return {"robot", "NAME", "robot preset: " + join_names(robot_preset_names()), default_robot,
+          one_of(robot_preset_names(), [](const std::string& name) { (void)robot_preset(name); })};
+}
+
+OptionSpec grid_option(const std::string& default_grid, const std::string& note) {
+  return {"grid", "NAME", "action grid: " + join_names(action_grid_names()) + note, default_grid,
+          one_of(action_grid_names(), [](const std::string& name) {
+            (void)action_grid_preset(name, RobotModel{}.grid_cell_m);
+          })};
+}
+
+OptionSpec com_option(const std::string& default_com) {
+  return {
+      "com", "RULE", "COM shift rule: " + join_names(com_rule_names()), default_com,
+      one_of(com_rule_names(), [](const std::string& name) { (void)com_rule_from_string(name); })};
+}
+
 std::vector<OptionSpec> sample_option_specs(const std::string& default_cell) {
   return {
-      {"cell", "M", "foothold cell size [m] (default: " + default_cell + ")", ""},
-      {"clearance", "M", "free height a surface needs above it to be walkable [m]", "0.35"},
-      {"max-surface-z", "M", "ignore surfaces above this height (a ceiling's top) [m]", ""},
+      {"cell", "M", "foothold cell size [m] (default: " + default_cell + ")", "",
+       number(1e-4, 10.0)},
+      {"clearance", "M", "free height a surface needs above it to be walkable [m]", "0.35",
+       number(1e-3, 100.0)},
+      {"max-surface-z", "M", "ignore surfaces above this height (a ceiling's top) [m]", "",
+       number(-1e4, 1e4)},
   };
 }
 
 std::vector<OptionSpec> model_option_specs(const std::string& default_com) {
   std::vector<OptionSpec> specs{
-      {"robot", "NAME", "robot preset: " + join_names(robot_preset_names()), ""},
-      {"grid", "NAME", "action grid: " + join_names(action_grid_names()), ""},
-      {"com", "RULE", "COM shift rule: " + join_names(com_rule_names()), default_com},
+      robot_option(""),
+      grid_option("", ""),
+      com_option(default_com),
       {"terrain", "FILE",
        "walk on this terrain (.bt, .ot, or an IHMC height map .json) instead of flat ground", ""},
       {"start", "X,Y,YAW", "start pose on the terrain [m, m, rad]", ""},
@@ -64,9 +85,9 @@ terrain::SampleOptions sample_options(const Args& args, double default_cell_m,
                                       const RobotModel& robot) {
   terrain::SampleOptions o;
   o.foothold = foothold_options(robot);
-  o.cell_m = args.given("cell") ? args.number("cell", 1e-4, 10.0) : default_cell_m;
-  o.ceiling_clearance_m = args.number("clearance", 1e-3, 100.0);
-  if (args.given("max-surface-z")) o.max_surface_z_m = args.number("max-surface-z", -1e4, 1e4);
+  o.cell_m = args.given("cell") ? args.number("cell") : default_cell_m;
+  o.ceiling_clearance_m = args.number("clearance");
+  if (args.given("max-surface-z")) o.max_surface_z_m = args.number("max-surface-z");
   return o;
 }
 

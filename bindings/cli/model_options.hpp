@@ -14,6 +14,12 @@
 
 namespace footfall::cli {
 
+/// --robot, --grid and --com with their defaults ("" for none), each
+/// checked against its name table while parsing; `note` follows the grid names.
+OptionSpec robot_option(const std::string& default_robot);
+OptionSpec grid_option(const std::string& default_grid, const std::string& note);
+OptionSpec com_option(const std::string& default_com);
+
 /// --robot, --grid, --com (with the given default), --terrain and its sampling
 /// options, --start, --goal.
 std::vector<OptionSpec> model_option_specs(const std::string& default_com);

@@ -1,5 +1,7 @@
 // footfall plan: footsteps from a start pose to a goal on a terrain.
 
+#include <algorithm>
+#include <array>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -7,6 +9,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "data_files.hpp"
 #include "footfall/error.hpp"
 #include "footfall/io/atomic_file.hpp"
 #include "footfall/learning/weights_io.hpp"
@@ -15,52 +18,64 @@
 #include "footfall/planners/plan_drawing.hpp"
 #include "footfall/terrain/terrain.hpp"
 #include "model_options.hpp"
-#include "navigation.hpp"
+#include "scorer_comparison.hpp"
 
 namespace footfall::cli {
 
 namespace {
+
+/// The names --preset takes.
+constexpr std::array<std::string_view, 1> kPresets{"scorers"};
+
+void check_preset(const std::string& name) {
+  if (std::find(kPresets.begin(), kPresets.end(), name) == kPresets.end())
+    throw Error("unknown preset '" + name + "' (expected " + join_names(kPresets) + ")");
+}
 
 Args plan_args() {
   std::vector<OptionSpec> specs{
       {"preset", "NAME",
        "scorers: instead of one plan, plan 10 random start-goal pairs on every generated kind "
        "at difficulties 0.3, 0.6, 1 with each scorer and print the table",
-       ""},
-      {"pairs", "N", "--preset scorers: start-goal pairs per terrain", "10"},
-      {"threads", "N", "--preset scorers: worker threads", "2"},
+       "", one_of(kPresets, check_preset)},
+      {"pairs", "N", "--preset scorers: start-goal pairs per terrain", "10", whole(1, 10000)},
+      {"threads", "N", "--preset scorers: worker threads", "2", whole(1, 256)},
       {"json", "FILE", "--preset scorers: write every run here (JSON)", ""},
       {"quiet", "", "no progress output", ""},
       {"terrain", "FILE", "the terrain (.bt, .ot, or an IHMC height map .json)", ""},
       {"start", "X,Y,YAW", "start pose [m, m, rad]", ""},
       {"goal", "X,Y", "goal position [m]", ""},
-      {"tolerance", "M", "goal tolerance: the COM within this of the goal [m]", "0.15"},
+      {"tolerance", "M", "goal tolerance: the COM within this of the goal [m]", "0.15",
+       number(1e-3, 100.0)},
       {"scorer", "NAME", join_names(scorer_kind_names()) + " (learned needs --weights)",
-       std::string(to_string(ScorerKind::kHand))},
+       std::string(to_string(ScorerKind::kHand)),
+       one_of(scorer_kind_names(), [](const std::string& n) { (void)scorer_kind_from_string(n); })},
       {"weights", "FILE",
        "learned weights (default: data/weights/navigation.json, from footfall train --preset "
        "navigation)",
        ""},
-      {"robot", "NAME", "robot preset: " + join_names(robot_preset_names()), "small"},
-      {"com", "RULE", "COM shift rule: " + join_names(com_rule_names()), "incentre"},
-      {"grid", "NAME", "action grid: " + join_names(action_grid_names()) + " (nav144 turns)",
-       "nav144"},
-      {"steps", "N", "step budget", "2000"},
-      {"time", "S", "time budget [s]", "10"},
+      robot_option("small"),
+      com_option("incentre"),
+      grid_option("nav144", " (nav144 turns)"),
+      {"steps", "N", "step budget", "2000", whole(1, 10'000'000)},
+      {"time", "S", "time budget [s]", "10", number(1e-3, 1e6)},
       {"body-planner", "NAME",
        "OMPL planner of the body path: rrt_connect or rrt_star (the same path for the same "
        "--seed), bit_star or prm_star (not reproducible: they draw from OMPL's own random "
        "numbers, so their paths differ from run to run whatever --seed is; docs/planning.md)",
-       "rrt_connect"},
+       "rrt_connect",
+       one_of({}, [](const std::string& n) { (void)planners::body_path_planner_from_string(n); })},
       {"lookahead", "N",
-       "dead-end check: the chosen step must leave N more stable steps (0 = the scorer alone)",
-       "2"},
+       "dead-end check: the chosen step must leave N more stable steps (0 = the scorer alone)", "2",
+       whole(0, planners::kMaxLookaheadSteps)},
       {"search", "NAME",
        "how footsteps are chosen: " + join_names(planners::footstep_search_names()) +
            " (greedy: the report's, the scorer alone; lookahead: with the dead-end check; "
            "astar: anytime weighted A* in receding windows)",
-       std::string(planners::to_string(planners::kDefaultFootstepSearch))},
-      {"seed", "S", "seed of the body path and tie-breaks", "1"},
+       std::string(planners::to_string(planners::kDefaultFootstepSearch)),
+       one_of(planners::footstep_search_names(),
+              [](const std::string& n) { (void)planners::footstep_search_from_string(n); })},
+      {"seed", "S", "seed of the body path and tie-breaks", "1", seed_values()},
       {"out", "FILE", "write the plan here (JSON)", ""},
       {"png", "FILE",
        "draw the plan over the terrain here (PNG): axes in metres, scale bar, height colour "
@@ -73,7 +88,7 @@ Args plan_args() {
   return Args("footfall plan --terrain F --start X,Y,YAW --goal X,Y [options] --out plan.json",
               "Plans footsteps to a goal: an OMPL body path, then the step loop with a scorer.",
               std::move(specs));
-}  // namespace
+}
 
 }  // namespace
 
@@ -85,19 +100,18 @@ int plan_command(std::span<char* const> argv) {
     return 0;
   }
   if (a.given("preset")) {
-    if (a.str("preset") != "scorers")
-      throw Error("unknown preset '" + a.str("preset") + "' (expected scorers)");
     for (const char* o :
          {"terrain", "start", "goal", "scorer", "out", "png", "svg", "robot", "com", "grid"})
       if (a.given(o))
         throw Error(std::string("option '--") + o + "' does not apply to --preset scorers");
-    CompareOptions c;
-    c.weights_path = a.given("weights") ? a.str("weights") : default_weights_path();
-    c.pairs = static_cast<int>(a.integer("pairs", 1, 10000));
-    c.threads = static_cast<int>(a.integer("threads", 1, 256));
+    ScorerComparisonOptions c;
+    c.suite_path = data_file("suites/scorers.json");
+    if (a.given("weights")) c.weights_path = a.str("weights");
+    c.pairs = static_cast<int>(a.integer("pairs"));
+    c.threads = static_cast<int>(a.integer("threads"));
     c.seed = a.seed("seed");
-    if (a.given("steps")) c.max_steps = static_cast<int>(a.integer("steps", 1, 10'000'000));
-    c.lookahead_steps = static_cast<int>(a.integer("lookahead", 0, planners::kMaxLookaheadSteps));
+    if (a.given("steps")) c.max_steps = static_cast<int>(a.integer("steps"));
+    c.lookahead_steps = static_cast<int>(a.integer("lookahead"));
     return compare_scorers(c, a.flag("quiet"), a.given("json") ? a.str("json") : "");
   }
   for (const char* o : {"terrain", "start", "goal"})
@@ -106,15 +120,14 @@ int plan_command(std::span<char* const> argv) {
   q.robot = robot_preset(a.str("robot"));
   q.com_rule = com_rule_from_string(a.str("com"));
   q.grid = a.str("grid");
-  (void)action_grid_preset(q.grid, q.robot.grid_cell_m);  // an unknown name is bad input
   const auto start = number_list(a, "start", 3);
   const auto goal = number_list(a, "goal", 2);
   q.start = {start[0], start[1], start[2]};
   q.goal = {goal[0], goal[1]};
-  q.goal_tolerance_m = a.number("tolerance", 1e-3, 100.0);
-  q.max_steps = static_cast<int>(a.integer("steps", 1, 10'000'000));
-  q.max_time_s = a.number("time", 1e-3, 1e6);
-  q.lookahead_steps = static_cast<int>(a.integer("lookahead", 0, planners::kMaxLookaheadSteps));
+  q.goal_tolerance_m = a.number("tolerance");
+  q.max_steps = static_cast<int>(a.integer("steps"));
+  q.max_time_s = a.number("time");
+  q.lookahead_steps = static_cast<int>(a.integer("lookahead"));
   q.body_path.planner = planners::body_path_planner_from_string(a.str("body-planner"));
   q.search = planners::footstep_search_from_string(a.str("search"));
   q.seed = a.seed("seed");

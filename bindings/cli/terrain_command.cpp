@@ -5,6 +5,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "footfall/error.hpp"
@@ -57,7 +58,7 @@ void print_info(const std::string& file, const terrain::Terrain& t, const Footho
                 bool json) {
   const terrain::OctreeInfo info = t.info();
   const Eigen::Vector2d range = map.height_range();
-  std::array<std::size_t, 5> reasons{};
+  std::vector<std::size_t> reasons(foothold_reason_names().size(), 0);  // one per reason
   for (const auto& c : map.cells()) ++reasons[static_cast<std::size_t>(c.reason)];
   if (json) {
     nlohmann::json why = nlohmann::json::object();
@@ -124,18 +125,23 @@ void write_cells_csv(const std::string& path, const FootholdMap& map) {
 
 int gen(std::span<char* const> argv) {
   std::vector<OptionSpec> specs{
-      {"kind", "K", join_names(terrain::terrain_kind_names()), "flat"},
-      {"difficulty", "D", "0 (easiest) to 1 (hardest)", "0.3"},
-      {"seed", "S", "random seed", "1"},
-      {"length", "M", "length along x [m]", "6"},
-      {"width", "M", "width along y [m]", "2"},
-      {"resolution", "M", "cell and voxel size [m]", "0.02"},
-      {"scale", "F", "multiplies every feature length and height (2 for the medium robot)", "1"},
-      {"end-pad", "M", "flat ground after the feature [m]; 0: 0.5 x scale", "0"},
+      {"kind", "K", join_names(terrain::terrain_kind_names()), "flat",
+       one_of(terrain::terrain_kind_names(),
+              [](const std::string& n) { (void)terrain::terrain_kind_from_string(n); })},
+      {"difficulty", "D", "0 (easiest) to 1 (hardest)", "0.3", number(0.0, 1.0)},
+      {"seed", "S", "random seed", "1", seed_values()},
+      {"length", "M", "length along x [m]", "6", number(0.1, 1000.0)},
+      {"width", "M", "width along y [m]", "2", number(0.1, 1000.0)},
+      {"resolution", "M", "cell and voxel size [m]", "0.02", number(1e-3, 1.0)},
+      {"scale", "F", "multiplies every feature length and height (2 for the medium robot)", "1",
+       number(0.1, 10.0)},
+      {"end-pad", "M", "flat ground after the feature [m]; 0: 0.5 x scale", "0",
+       number(0.0, 1000.0)},
       {"step-height", "M",
-       "risers, wall: rise; platforms: height change; cinder_blocks: layer [m]; 0: from D", "0"},
-      {"gap", "M", "platforms, wide_gap: gap width [m]; 0: from D", "0"},
-      {"corridor-width", "M", "corridor: free width [m]; 0: from D", "0"},
+       "risers, wall: rise; platforms: height change; cinder_blocks: layer [m]; 0: from D", "0",
+       number(0.0, 1.0)},
+      {"gap", "M", "platforms, wide_gap: gap width [m]; 0: from D", "0", number(0.0, 1000.0)},
+      {"corridor-width", "M", "corridor: free width [m]; 0: from D", "0", number(0.0, 1000.0)},
       {"out", "FILE", "write the terrain here (.bt or .ot)", ""},
       {"png", "FILE", "also draw its footholds here (PNG)", ""},
   };
@@ -151,16 +157,16 @@ int gen(std::span<char* const> argv) {
   require_octree_name(a.str("out"));
   terrain::GeneratorOptions o;
   o.kind = terrain::terrain_kind_from_string(a.str("kind"));
-  o.difficulty = a.number("difficulty", 0.0, 1.0);
+  o.difficulty = a.number("difficulty");
   o.seed = a.seed("seed");
-  o.length_m = a.number("length", 0.1, 1000.0);
-  o.width_m = a.number("width", 0.1, 1000.0);
-  o.cell_m = a.number("resolution", 1e-3, 1.0);
-  o.scale = a.number("scale", 0.1, 10.0);
-  o.end_pad_m = a.number("end-pad", 0.0, 1000.0);
-  o.step_height_m = a.number("step-height", 0.0, 1.0);
-  o.gap_m = a.number("gap", 0.0, 1000.0);
-  o.corridor_width_m = a.number("corridor-width", 0.0, 1000.0);
+  o.length_m = a.number("length");
+  o.width_m = a.number("width");
+  o.cell_m = a.number("resolution");
+  o.scale = a.number("scale");
+  o.end_pad_m = a.number("end-pad");
+  o.step_height_m = a.number("step-height");
+  o.gap_m = a.number("gap");
+  o.corridor_width_m = a.number("corridor-width");
   const HeightGrid heights = terrain::generate_heights(o);
   const terrain::Terrain t = terrain::Terrain::from_heights(heights);
   t.save(a.str("out"));
@@ -175,8 +181,9 @@ int import(std::span<char* const> argv) {
   std::vector<OptionSpec> specs{
       {"heightmap", "FILE", "a PGM (8- or 16-bit) or CSV (metres) heightmap", ""},
       {"ihmc", "FILE", "an IHMC footstep-planner height map (JSON)", ""},
-      {"cell", "M", "heightmap: metres per pixel or CSV entry", ""},
-      {"z-scale", "S", "PGM: height = grey / max grey x S [m]", "1"},
+      // Any finite number: the reader names a bad cell size or scale with the file.
+      {"cell", "M", "heightmap: metres per pixel or CSV entry", "", number(-1e9, 1e9)},
+      {"z-scale", "S", "PGM: height = grey / max grey x S [m]", "1", number(-1e9, 1e9)},
       {"origin", "X,Y", "heightmap: world position of the grid's min corner [m]", "0,0"},
       {"end-pad", "M", "flat ground after the feature [m]; 0: 0.5 x scale", "0"},
       {"step-height", "M",
@@ -190,6 +197,7 @@ int import(std::span<char* const> argv) {
       "footfall terrain import (--heightmap F --cell M [--z-scale S] [--origin X,Y] | --ihmc "
       "F.json) --out T.bt",
       "Voxelises a heightmap into an OctoMap terrain file.", std::move(specs));
+  a.excludes("ihmc", {"cell", "z-scale", "origin"}, "does not apply to --ihmc");
   a.parse(argv);
   if (a.help_requested()) {
     std::cout << a.help();
@@ -201,14 +209,12 @@ int import(std::span<char* const> argv) {
   require_octree_name(a.str("out"));
   HeightGrid heights;
   if (a.given("ihmc")) {
-    for (const char* o : {"cell", "z-scale", "origin"})
-      if (a.given(o)) throw Error(std::string("option '--") + o + "' does not apply to --ihmc");
     heights = terrain::read_ihmc_heightmap(a.str("ihmc"));
   } else {
     if (!a.given("cell")) throw Error("footfall terrain import --heightmap needs --cell M");
     terrain::HeightmapImport im;
-    im.cell_m = a.number("cell", -1e9, 1e9);  // the reader names a bad cell size with the file
-    im.z_scale_m = a.number("z-scale", -1e9, 1e9);
+    im.cell_m = a.number("cell");
+    im.z_scale_m = a.number("z-scale");
     const auto origin = number_list(a, "origin", 2);
     im.origin_W = {origin[0], origin[1]};
     heights = terrain::read_heightmap(a.str("heightmap"), im);

@@ -1,3 +1,5 @@
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -7,6 +9,8 @@
 
 #include "commands.hpp"
 #include "footfall/error.hpp"
+#include "footfall/experiments/navigation_training.hpp"
+#include "footfall/experiments/terrain_walks.hpp"
 #include "footfall/io/atomic_file.hpp"
 #include "footfall/learning/feature_scaling.hpp"
 #include "footfall/learning/features.hpp"
@@ -16,15 +20,74 @@
 #include "footfall/name_table.hpp"
 #include "interrupt.hpp"
 #include "model_options.hpp"
-#include "navigation.hpp"
 #include "progress.hpp"
 #include "report_table.hpp"
 #include "run_inputs.hpp"
-#include "terrain_walks.hpp"
+#include "terrain_walks_table.hpp"
 
 namespace footfall::cli {
 
 namespace {
+
+/// The names --preset takes (one per way the command runs).
+constexpr std::array<std::string_view, 7> kPresets{"footfall",  "report-literal", "seed-report",
+                                                   "com-rules", "terrain",        "terrain-kinds",
+                                                   "navigation"};
+
+void check_preset(const std::string& name) {
+  if (std::find(kPresets.begin(), kPresets.end(), name) == kPresets.end())
+    throw Error("unknown preset '" + name + "' (expected " + join_names(kPresets) + ")");
+}
+
+/// The options a resumed run takes from its checkpoint instead.
+const std::vector<std::string> kRunOptions{
+    "trajectories", "transitions", "step-cap", "seed",    "features", "scaling", "update",
+    "target",       "alpha",       "gamma",    "epsilon", "com",      "robot",   "grid"};
+
+/// The options each experiment preset runs without: giving one is an error.
+struct PresetRefusals {
+  std::string_view preset;
+  std::vector<std::string_view> options;
+};
+
+const std::vector<PresetRefusals>& preset_refusals() {
+  static const std::vector<std::string_view> report{
+      "out",        "features",         "scaling", "update", "target",      "alpha",
+      "gamma",      "epsilon",          "com",     "seed",   "transitions", "robot",
+      "grid",       "terrain",          "start",   "goal",   "cell",        "max-surface-z",
+      "checkpoint", "checkpoint-every", "resume"};
+  static const std::vector<PresetRefusals> table{
+      {"seed-report", report},
+      {"com-rules", report},
+      {"navigation",
+       {"features", "scaling", "update", "target", "epsilon", "com", "transitions", "robot", "grid",
+        "terrain", "start", "goal", "cell", "max-surface-z", "json", "checkpoint",
+        "checkpoint-every", "resume"}},
+      {"terrain-kinds",
+       {"out", "com", "seed", "transitions", "robot", "grid", "terrain", "start", "goal", "cell",
+        "max-surface-z", "checkpoint", "checkpoint-every", "resume"}},
+  };
+  return table;
+}
+
+/// The options only --preset navigation takes.
+constexpr std::array<std::string_view, 3> kNavigationOnly{"progress-reward", "step-cost",
+                                                          "fall-reward"};
+
+/// @throws Error naming the first option given that the preset does not take.
+void check_preset_options(const Args& a) {
+  const std::string preset = a.str("preset");
+  const bool report = preset == "seed-report" || preset == "com-rules";
+  if (!report && preset != "navigation")
+    for (const std::string_view o : kNavigationOnly)
+      if (a.given(std::string(o)))
+        throw Error("option '--" + std::string(o) + "' applies to --preset navigation only");
+  for (const PresetRefusals& r : preset_refusals())
+    if (r.preset == preset)
+      for (const std::string_view o : r.options)
+        if (a.given(std::string(o)))
+          throw Error("option '--" + std::string(o) + "' does not apply to --preset " + preset);
+}
 
 Args train_args() {
   std::vector<OptionSpec> specs{
@@ -37,37 +100,44 @@ Args train_args() {
        "and difficulty, and print the table) or navigation (a curriculum over every generated "
        "kind with random start-goal pairs, for footfall plan; --trajectories per terrain, "
        "default 40)",
-       "footfall"},
-      {"trajectories", "N", "training episodes", "100"},
-      {"transitions", "N", "stop after N transitions in all (0: no limit)", "0"},
-      {"step-cap", "N", "longest episode and evaluation walk, in steps", "1000"},
-      {"seed", "S", "random seed (exploration and tie-breaks)", "1"},
-      {"features", "NAME", "feature set: " + join_names(feature_set_names()), "seed35"},
-      {"scaling", "MODE", "feature scaling: " + join_names(scaling_names()), "scaled"},
-      {"update", "RULE", "TD(0) update: " + join_names(update_rule_names()), "correct"},
+       "footfall", one_of(kPresets, check_preset)},
+      {"trajectories", "N", "training episodes", "100", whole(0, 100'000'000)},
+      {"transitions", "N", "stop after N transitions in all (0: no limit)", "0",
+       whole(0, 1'000'000'000'000LL)},
+      {"step-cap", "N", "longest episode and evaluation walk, in steps", "1000",
+       whole(1, 100'000'000)},
+      {"seed", "S", "random seed (exploration and tie-breaks)", "1", seed_values()},
+      {"features", "NAME", "feature set: " + join_names(feature_set_names()), "seed35",
+       one_of(feature_set_names(), [](const std::string& n) { (void)feature_set_from_string(n); })},
+      {"scaling", "MODE", "feature scaling: " + join_names(scaling_names()), "scaled",
+       one_of(scaling_names(), [](const std::string& n) { (void)scaling_from_string(n); })},
+      {"update", "RULE", "TD(0) update: " + join_names(update_rule_names()), "correct",
+       one_of(update_rule_names(), [](const std::string& n) { (void)update_rule_from_string(n); })},
       {"target", "MODE", "greedy target: afterstate (r + gamma V(s')) or value-only (V(s'))",
-       "afterstate"},
-      {"alpha", "A", "learning rate", "0.05"},
-      {"gamma", "G", "discount", "0.95"},
-      {"epsilon", "E", "exploration probability while training", "0.1"},
+       "afterstate", one_of({}, [](const std::string& n) { (void)policy_target_from_string(n); })},
+      {"alpha", "A", "learning rate", "0.05", number(1e-12, 10.0)},
+      {"gamma", "G", "discount", "0.95", number(0.0, 1.0)},
+      {"epsilon", "E", "exploration probability while training", "0.1", number(0.0, 1.0)},
       {"out", "FILE", "write the learned weights here (JSON)", ""},
       {"json", "FILE",
        "write the results here (JSON): the table of an experiment preset, else the training "
        "summary",
        ""},
-      {"seeds", "N", "seed-report, com-rules, terrain-kinds: seeds per strategy or case", "5"},
-      {"threads", "N", "seed-report, com-rules, terrain-kinds: worker threads", "2"},
+      {"seeds", "N", "seed-report, com-rules, terrain-kinds: seeds per strategy or case", "5",
+       whole(1, 1000)},
+      {"threads", "N", "seed-report, com-rules, terrain-kinds: worker threads", "2", whole(1, 256)},
       {"difficulties", "LIST", "terrain-kinds: difficulties, comma-separated", "0.3,0.6,1"},
       {"quiet", "", "no progress output", ""},
-      {"progress-reward", "R", "navigation: reward per metre of progress along the path", "1"},
-      {"fall-reward", "R", "navigation: reward of a fall or a stuck end", "-5"},
+      {"progress-reward", "R", "navigation: reward per metre of progress along the path", "1",
+       number(0.0, 1e3)},
+      {"fall-reward", "R", "navigation: reward of a fall or a stuck end", "-5", number(-1e6, 0.0)},
       {"step-cost", "C", "navigation: cost of every stable step (> 0 also makes the goal terminal)",
-       "0"},
+       "0", number(0.0, 1e3)},
       {"checkpoint", "FILE",
        "save the run here every --checkpoint-every trajectories and on SIGINT/SIGTERM (plain "
        "training, with or without --terrain; not the experiment presets or navigation)",
        ""},
-      {"checkpoint-every", "N", "trajectories between checkpoints", "10"},
+      {"checkpoint-every", "N", "trajectories between checkpoints", "10", whole(1, 1'000'000)},
       {"resume", "FILE",
        "continue the run saved in this checkpoint (to the same final weights); give the same "
        "--terrain (checked by content), --start, --goal and sampling options; not for the "
@@ -75,16 +145,19 @@ Args train_args() {
        ""},
   };
   for (auto& s : model_option_specs("incentre")) specs.push_back(s);
-  return Args(
-      "footfall train [options]",
-      "Learns a linear value with TD(0) on flat ground or a terrain, then walks greedily with it.",
-      std::move(specs));
+  Args a("footfall train [options]",
+         "Learns a linear value with TD(0) on flat ground or a terrain, then walks greedily with "
+         "it.",
+         std::move(specs));
+  a.excludes("resume", kRunOptions,
+             "does not apply to --resume: the checkpoint holds the run's options");
+  return a;
 }
 
 void apply_preset(const std::string& preset, TrainOptions& t, std::string& com) {
   if (preset == "footfall") return;
   if (preset == "terrain" || preset == "terrain-kinds") {
-    t = terrain_training();
+    t = experiments::terrain_training();
     return;
   }
   if (preset == "report-literal") {
@@ -95,43 +168,34 @@ void apply_preset(const std::string& preset, TrainOptions& t, std::string& com) 
     com = "fixed";
     return;
   }
-  throw Error("unknown preset '" + preset +
-              "' (expected footfall, report-literal, seed-report, com-rules, terrain, "
-              "terrain-kinds or navigation)");
+  check_preset(preset);  // the experiment presets do not train here
 }
 
 TrainOptions train_options(const Args& a, std::string& com) {
   TrainOptions t;
   com = a.str("com");
   apply_preset(a.str("preset"), t, com);
-  t.trajectories = static_cast<int>(a.integer("trajectories", 0, 100'000'000));
-  t.max_transitions = a.integer("transitions", 0, 1'000'000'000'000LL);
-  t.step_cap = static_cast<int>(a.integer("step-cap", 1, 100'000'000));
+  t.trajectories = static_cast<int>(a.integer("trajectories"));
+  t.max_transitions = a.integer("transitions");
+  t.step_cap = static_cast<int>(a.integer("step-cap"));
   t.seed = a.seed("seed");
   if (a.given("features")) t.features = feature_set_from_string(a.str("features"));
   if (a.given("scaling")) t.scaling = scaling_from_string(a.str("scaling"));
   if (a.given("update")) t.update = update_rule_from_string(a.str("update"));
   if (a.given("target")) t.target = policy_target_from_string(a.str("target"));
-  if (a.given("alpha")) t.alpha = a.number("alpha", 1e-12, 10.0);
-  if (a.given("gamma")) t.gamma = a.number("gamma", 0.0, 1.0);
-  if (a.given("epsilon")) t.epsilon = a.number("epsilon", 0.0, 1.0);
+  if (a.given("alpha")) t.alpha = a.number("alpha");
+  if (a.given("gamma")) t.gamma = a.number("gamma");
+  if (a.given("epsilon")) t.epsilon = a.number("epsilon");
   if (a.given("com")) com = a.str("com");
   return t;
 }
 
 int run_experiment(const Args& a, const std::string& preset) {
-  for (const char* single :
-       {"out",        "features",         "scaling", "update", "target",      "alpha",
-        "gamma",      "epsilon",          "com",     "seed",   "transitions", "robot",
-        "grid",       "terrain",          "start",   "goal",   "cell",        "max-surface-z",
-        "checkpoint", "checkpoint-every", "resume"})
-    if (a.given(single))
-      throw Error(std::string("option '--") + single + "' does not apply to --preset " + preset);
   ReportOptions o;
-  o.seeds = static_cast<int>(a.integer("seeds", 1, 1000));
-  o.trajectories = static_cast<int>(a.integer("trajectories", 0, 100'000'000));
-  o.step_cap = static_cast<int>(a.integer("step-cap", 1, 100'000'000));
-  o.threads = static_cast<int>(a.integer("threads", 1, 256));
+  o.seeds = static_cast<int>(a.integer("seeds"));
+  o.trajectories = static_cast<int>(a.integer("trajectories"));
+  o.step_cap = static_cast<int>(a.integer("step-cap"));
+  o.threads = static_cast<int>(a.integer("threads"));
   const bool report = preset == "seed-report";
   const auto strategies = report ? report_strategies() : com_rule_strategies();
   Progress bar(preset, static_cast<int>(strategies.size()) * o.seeds, a.flag("quiet"));
@@ -144,6 +208,59 @@ int run_experiment(const Args& a, const std::string& preset) {
   std::printf("(%zu runs in %.1f s on %d threads)\n",
               rows.size() * static_cast<std::size_t>(o.seeds), seconds, o.threads);
   if (a.given("json")) write_report_json(a.str("json"), rows, o);
+  return 0;
+}
+
+int run_navigation(const Args& a) {
+  experiments::NavigationOptions o;
+  if (a.given("trajectories"))
+    o.trajectories_per_terrain = static_cast<int>(a.integer("trajectories", 1, 1'000'000));
+  if (a.given("step-cap")) o.step_cap = static_cast<int>(a.integer("step-cap", 1, 1'000'000));
+  o.progress_per_m = a.number("progress-reward");
+  o.step_cost = a.number("step-cost");
+  if (a.given("gamma")) o.gamma = a.number("gamma");
+  o.fall_reward = a.number("fall-reward");
+  if (a.given("alpha")) o.alpha = a.number("alpha", 1e-9, 10.0);
+  o.seed = a.seed("seed");
+  const auto t0 = std::chrono::steady_clock::now();
+  Progress bar("navigation training",
+               static_cast<int>(std::size(experiments::kNavigationStages) *
+                                terrain::curriculum_kind_names().size()),
+               a.flag("quiet"));
+  const WeightsFile w = experiments::train_navigation(o, [&](int done, int) { bar.update(done); });
+  bar.finish();
+  std::printf("navigation training: %lld transitions in %.1f s%s\n",
+              static_cast<long long>(w.transitions),
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+              w.diverged ? "; weights diverged" : "");
+  if (a.given("out")) {
+    save_weights(a.str("out"), w);
+    std::printf("weights written to %s\n", a.str("out").c_str());
+  }
+  return 0;
+}
+
+int run_terrain_kinds(const Args& a) {
+  experiments::TerrainWalkOptions o;
+  o.difficulties = number_list(a, "difficulties", 0);
+  for (double d : o.difficulties)
+    if (!(d >= 0.0 && d <= 1.0))
+      throw Error("option '--difficulties': " + std::to_string(d) + " is outside [0, 1]");
+  o.seeds = a.given("seeds") ? static_cast<int>(a.integer("seeds")) : 3;
+  std::string ignored;
+  o.train = train_options(a, ignored);  // the terrain preset, then the options given
+  if (a.given("step-cap")) o.step_cap = static_cast<int>(a.integer("step-cap", 1, 1'000'000));
+  o.threads = static_cast<int>(a.integer("threads"));
+  Progress bar(
+      "terrain kinds",
+      static_cast<int>(terrain::curriculum_kind_names().size() * o.difficulties.size()) * o.seeds,
+      a.flag("quiet"));
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto cases = experiments::run_terrain_walks(o, [&](int done, int) { bar.update(done); });
+  bar.finish();
+  print_terrain_walks_table(
+      cases, o, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  if (a.given("json")) write_terrain_walks_json(a.str("json"), cases, o);
   return 0;
 }
 
@@ -183,71 +300,22 @@ int train_command(std::span<char* const> argv) {
     return 0;
   }
   check_outputs(a);
+  check_preset_options(a);
   if (a.str("preset") == "seed-report" || a.str("preset") == "com-rules")
     return run_experiment(a, a.str("preset"));
-  if (a.str("preset") != "navigation")
-    for (const char* o : {"progress-reward", "step-cost", "fall-reward"})
-      if (a.given(o))
-        throw Error(std::string("option '--") + o + "' applies to --preset navigation only");
-  if (a.str("preset") == "navigation") {
-    for (const char* single : {"features", "scaling", "update", "target", "epsilon", "com",
-                               "transitions", "robot", "grid", "terrain", "start", "goal", "cell",
-                               "max-surface-z", "json", "checkpoint", "checkpoint-every", "resume"})
-      if (a.given(single))
-        throw Error(std::string("option '--") + single + "' does not apply to --preset navigation");
-    NavigationOptions o;
-    if (a.given("trajectories"))
-      o.trajectories_per_terrain = static_cast<int>(a.integer("trajectories", 1, 1'000'000));
-    if (a.given("step-cap")) o.step_cap = static_cast<int>(a.integer("step-cap", 1, 1'000'000));
-    o.progress_per_m = a.number("progress-reward", 0.0, 1e3);
-    o.step_cost = a.number("step-cost", 0.0, 1e3);
-    if (a.given("gamma")) o.gamma = a.number("gamma", 0.0, 1.0);
-    o.fall_reward = a.number("fall-reward", -1e6, 0.0);
-    if (a.given("alpha")) o.alpha = a.number("alpha", 1e-9, 10.0);
-    o.seed = a.seed("seed");
-    const auto t0 = std::chrono::steady_clock::now();
-    const WeightsFile w = train_navigation(o, a.flag("quiet"));
-    std::printf("navigation training: %lld transitions in %.1f s%s\n",
-                static_cast<long long>(w.transitions),
-                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
-                w.diverged ? "; weights diverged" : "");
-    if (a.given("out")) {
-      save_weights(a.str("out"), w);
-      std::printf("weights written to %s\n", a.str("out").c_str());
-    }
-    return 0;
-  }
-  if (a.str("preset") == "terrain-kinds") {
-    for (const char* single :
-         {"out", "com", "seed", "transitions", "robot", "grid", "terrain", "start", "goal", "cell",
-          "max-surface-z", "checkpoint", "checkpoint-every", "resume"})
-      if (a.given(single))
-        throw Error(std::string("option '--") + single +
-                    "' does not apply to --preset terrain-kinds");
-    TerrainWalkOptions o;
-    o.difficulties = number_list(a, "difficulties", 0);
-    for (double d : o.difficulties)
-      if (!(d >= 0.0 && d <= 1.0))
-        throw Error("option '--difficulties': " + std::to_string(d) + " is outside [0, 1]");
-    o.seeds = static_cast<int>(a.integer("seeds", 1, 1000));
-    if (!a.given("seeds")) o.seeds = 3;
-    std::string ignored;
-    o.train = train_options(a, ignored);  // the terrain preset, then the options given
-    if (a.given("step-cap")) o.step_cap = static_cast<int>(a.integer("step-cap", 1, 1'000'000));
-    o.threads = static_cast<int>(a.integer("threads", 1, 256));
-    return run_terrain_walks(o, a.flag("quiet"), a.given("json") ? a.str("json") : "");
-  }
+  if (a.str("preset") == "navigation") return run_navigation(a);
+  if (a.str("preset") == "terrain-kinds") return run_terrain_kinds(a);
   std::string com;
   TrainOptions t;
   std::optional<Checkpoint> resumed;
   if (a.given("resume")) {
-    // The run's options, robot, grid and rule come from the checkpoint.
-    for (const char* o :
-         {"preset", "trajectories", "transitions", "step-cap", "seed", "features", "scaling",
-          "update", "target", "alpha", "gamma", "epsilon", "com", "robot", "grid"})
-      if (a.given(o))
-        throw Error(std::string("option '--") + o +
-                    "' does not apply to --resume: the checkpoint holds the run's options");
+    // The run's options, robot, grid and rule come from the checkpoint (the
+    // parser refuses kRunOptions with --resume; --preset is refused here, after
+    // the experiment presets have said that --resume does not apply to them).
+    if (a.given("preset"))
+      throw Error(
+          "option '--preset' does not apply to --resume: the checkpoint holds the run's "
+          "options");
     resumed = load_checkpoint(a.str("resume"));
     t = resumed->weights.training;
     com = std::string(to_string(resumed->weights.com_rule));
@@ -274,7 +342,7 @@ int train_command(std::span<char* const> argv) {
     state.transitions = resumed->weights.transitions;
     state.diverged = resumed->weights.diverged;
   }
-  const int every = static_cast<int>(a.integer("checkpoint-every", 1, 1'000'000));
+  const int every = static_cast<int>(a.integer("checkpoint-every"));
   const auto save = [&](const TrainState& st) {
     save_checkpoint(checkpoint,
                     Checkpoint{WeightsFile{st.value, model.config().robot, model.config().grid,

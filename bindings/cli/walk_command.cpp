@@ -23,9 +23,10 @@ Args walk_args() {
        "learned weights (from footfall train --out); needed for --scorer learned", ""},
       {"scorer", "NAME",
        join_names(scorer_kind_names()) + " (zero: the reward only; hand: hand-tuned)",
-       std::string(to_string(ScorerKind::kLearned))},
-      {"steps", "N", "step budget of the walk", "1000"},
-      {"seed", "S", "tie-break seed", "1"},
+       std::string(to_string(ScorerKind::kLearned)),
+       one_of(scorer_kind_names(), [](const std::string& n) { (void)scorer_kind_from_string(n); })},
+      {"steps", "N", "step budget of the walk", "1000", whole(0, 100'000'000)},
+      {"seed", "S", "tie-break seed", "1", seed_values()},
       {"json", "FILE", "write steps, falls, min_margin, mean_margin here (JSON)", ""},
   };
   for (auto& s : model_option_specs("")) specs.push_back(s);
@@ -75,8 +76,7 @@ int walk_command(std::span<char* const> argv) {
   const std::shared_ptr<const Scorer> scorer = make_scorer(kind, weights, model.config().robot);
   const WalkResult w =
       walk(model, *scorer,
-           WalkOptions{.max_steps = static_cast<int>(a.integer("steps", 0, 100'000'000)),
-                       .seed = a.seed("seed")});
+           WalkOptions{.max_steps = static_cast<int>(a.integer("steps")), .seed = a.seed("seed")});
   std::printf(
       "%s scorer, %s rule: %d steps, ended by %s, %.3f m forward, min margin %.4f m, mean "
       "%.4f m\n",
