@@ -77,13 +77,12 @@ std::string option_message(const std::string& what) {
 }  // namespace
 
 Values whole(long long lo, long long hi) {
-  return {Values::Kind::kWhole, static_cast<double>(lo), static_cast<double>(hi), {}, {}};
+  return {Values::Kind::kWhole, static_cast<double>(lo), static_cast<double>(hi), {}};
 }
-Values number(double lo, double hi) { return {Values::Kind::kNumber, lo, hi, {}, {}}; }
-Values seed_values() { return {Values::Kind::kSeed, 0.0, 0.0, {}, {}}; }
-Values one_of(std::span<const std::string_view> names,
-              std::function<void(const std::string&)> parse) {
-  return {Values::Kind::kName, 0.0, 0.0, names, std::move(parse)};
+Values number(double lo, double hi) { return {Values::Kind::kNumber, lo, hi, {}}; }
+Values seed_values() { return {Values::Kind::kSeed, 0.0, 0.0, {}}; }
+Values one_of(std::function<void(const std::string&)> parse) {
+  return {Values::Kind::kName, 0.0, 0.0, std::move(parse)};
 }
 
 Args::Args(std::string usage, std::string summary, std::vector<OptionSpec> specs)
@@ -121,6 +120,15 @@ void Args::excludes(const std::string& owner, const std::vector<std::string>& ot
   CLI::Option* own = app_->get_option("--" + owner);
   for (const std::string& o : others) own->excludes(app_->get_option("--" + o));
   exclusions_.emplace_back("--" + owner, std::move(reason));
+}
+
+void Args::positional(const std::string& name, bool many) {
+  app_->add_option(name, CLI::callback_t{}, "", false)
+      ->expected(many ? CLI::detail::expected_max_vector_size : 1);
+}
+
+std::vector<std::string> Args::words(const std::string& name) const {
+  return app_->get_option(name)->results();
 }
 
 const OptionSpec& Args::spec(const std::string& name) const {

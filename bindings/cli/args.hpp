@@ -23,9 +23,8 @@ struct Values {
   enum class Kind : std::uint8_t { kText, kWhole, kNumber, kSeed, kName };
   Kind kind{Kind::kText};
   double lo{0.0}, hi{0.0};  ///< kWhole, kNumber: the closed range
-  /// kName: the names (listed in the help text) and the library's parser,
-  /// which throws the message a bad name gets.
-  std::span<const std::string_view> names{};
+  /// kName: the library's parser of the name table (a `*_from_string`),
+  /// whose Error is the message a bad name gets.
   std::function<void(const std::string&)> parse{};
 };
 
@@ -35,9 +34,8 @@ Values whole(long long lo, long long hi);
 Values number(double lo, double hi);
 /// A non-negative 64-bit whole number (a random seed).
 Values seed_values();
-/// One of `names`, read by `parse` (a `*_from_string`), whose Error is the message.
-Values one_of(std::span<const std::string_view> names,
-              std::function<void(const std::string&)> parse);
+/// A name that `parse` (a `*_from_string` over a name table) accepts.
+Values one_of(std::function<void(const std::string&)> parse);
 
 struct OptionSpec {
   std::string name;        ///< without the leading "--"
@@ -58,6 +56,12 @@ class Args {
   /// error "option '--X' <reason>" (e.g. "does not apply to --resume").
   void excludes(const std::string& owner, const std::vector<std::string>& others,
                 std::string reason);
+
+  /// Words without "--" that the command takes, named `name` in its usage line:
+  /// one (a FILE) or, with `many`, any number.
+  void positional(const std::string& name, bool many);
+  /// The words given for a positional(), in order.
+  [[nodiscard]] std::vector<std::string> words(const std::string& name) const;
 
   /// Parses `argv` (the words after the subcommand). @throws Error.
   void parse(std::span<char* const> argv);

@@ -54,31 +54,20 @@ std::string suite_path(const std::string& s) {
 }
 
 int merge(std::span<char* const> argv) {
-  std::string out;
-  std::vector<std::string> dirs;
-  bool quiet = false;
-  for (std::size_t i = 0; i < argv.size(); ++i) {
-    const std::string w = argv[i];
-    if (w == "--help" || w == "-h") {
-      std::cout << "usage: footfall bench merge --out DIR SHARD_DIR...\n\n"
-                   "Combines the output folders of `footfall bench --shard K/N` (every K of one "
-                   "N, one suite) into DIR: runs.csv in run order, and the summary, OMPL log and "
-                   "plots recomputed from it.\n";
-      return 0;
-    }
-    if (w == "--out") {
-      if (i + 1 >= argv.size()) throw Error("option '--out' needs a value <DIR>");
-      out = argv[++i];
-    } else if (w.rfind("--out=", 0) == 0) {
-      out = w.substr(6);
-    } else if (w == "--quiet") {
-      quiet = true;
-    } else if (w.rfind("--", 0) == 0) {
-      throw Error("unknown option '" + w + "' for bench merge (see --help)");
-    } else {
-      dirs.push_back(w);
-    }
+  Args a("footfall bench merge --out DIR SHARD_DIR...",
+         "Combines the output folders of `footfall bench --shard K/N` (every K of one N, one "
+         "suite) into DIR: runs.csv in run order, and the summary, OMPL log and plots recomputed "
+         "from it.",
+         {{"out", "DIR", "output folder (created)"}, {"quiet", "", "no progress output"}});
+  a.positional("SHARD_DIR", true);
+  a.parse(argv);
+  if (a.help_requested()) {
+    std::cout << a.help();
+    return 0;
   }
+  const std::string out = a.str("out");
+  const std::vector<std::string> dirs = a.words("SHARD_DIR");
+  const bool quiet = a.flag("quiet");
   if (out.empty()) throw Error("footfall bench merge needs --out DIR");
   if (dirs.empty()) throw Error("footfall bench merge needs the shard folders");
   bench::merge_outputs(dirs, out);

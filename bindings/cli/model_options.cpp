@@ -19,20 +19,19 @@ constexpr double kEdgeInset_m = 0.4;  // default start and goal distance from th
 
 OptionSpec robot_option(const std::string& default_robot) {
   return {"robot", "NAME", "robot preset: " + join_names(robot_preset_names()), default_robot,
-          one_of(robot_preset_names(), [](const std::string& name) { (void)robot_preset(name); })};
+          one_of([](const std::string& name) { (void)robot_preset(name); })};
 }
 
 OptionSpec grid_option(const std::string& default_grid, const std::string& note) {
   return {"grid", "NAME", "action grid: " + join_names(action_grid_names()) + note, default_grid,
-          one_of(action_grid_names(), [](const std::string& name) {
+          one_of([](const std::string& name) {
             (void)action_grid_preset(name, RobotModel{}.grid_cell_m);
           })};
 }
 
 OptionSpec com_option(const std::string& default_com) {
-  return {
-      "com", "RULE", "COM shift rule: " + join_names(com_rule_names()), default_com,
-      one_of(com_rule_names(), [](const std::string& name) { (void)com_rule_from_string(name); })};
+  return {"com", "RULE", "COM shift rule: " + join_names(com_rule_names()), default_com,
+          one_of([](const std::string& name) { (void)com_rule_from_string(name); })};
 }
 
 std::vector<OptionSpec> sample_option_specs(const std::string& default_cell) {

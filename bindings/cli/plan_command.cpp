@@ -37,7 +37,7 @@ Args plan_args() {
       {"preset", "NAME",
        "scorers: instead of one plan, plan 10 random start-goal pairs on every generated kind "
        "at difficulties 0.3, 0.6, 1 with each scorer and print the table",
-       "", one_of(kPresets, check_preset)},
+       "", one_of(check_preset)},
       {"pairs", "N", "--preset scorers: start-goal pairs per terrain", "10", whole(1, 10000)},
       {"threads", "N", "--preset scorers: worker threads", "2", whole(1, 256)},
       {"json", "FILE", "--preset scorers: write every run here (JSON)", ""},
@@ -49,7 +49,7 @@ Args plan_args() {
        number(1e-3, 100.0)},
       {"scorer", "NAME", join_names(scorer_kind_names()) + " (learned needs --weights)",
        std::string(to_string(ScorerKind::kHand)),
-       one_of(scorer_kind_names(), [](const std::string& n) { (void)scorer_kind_from_string(n); })},
+       one_of([](const std::string& n) { (void)scorer_kind_from_string(n); })},
       {"weights", "FILE",
        "learned weights (default: data/weights/navigation.json, from footfall train --preset "
        "navigation)",
@@ -64,7 +64,7 @@ Args plan_args() {
        "--seed), bit_star or prm_star (not reproducible: they draw from OMPL's own random "
        "numbers, so their paths differ from run to run whatever --seed is; docs/planning.md)",
        "rrt_connect",
-       one_of({}, [](const std::string& n) { (void)planners::body_path_planner_from_string(n); })},
+       one_of([](const std::string& n) { (void)planners::body_path_planner_from_string(n); })},
       {"lookahead", "N",
        "dead-end check: the chosen step must leave N more stable steps (0 = the scorer alone)", "2",
        whole(0, planners::kMaxLookaheadSteps)},
@@ -73,8 +73,7 @@ Args plan_args() {
            " (greedy: the report's, the scorer alone; lookahead: with the dead-end check; "
            "astar: anytime weighted A* in receding windows)",
        std::string(planners::to_string(planners::kDefaultFootstepSearch)),
-       one_of(planners::footstep_search_names(),
-              [](const std::string& n) { (void)planners::footstep_search_from_string(n); })},
+       one_of([](const std::string& n) { (void)planners::footstep_search_from_string(n); })},
       {"seed", "S", "seed of the body path and tie-breaks", "1", seed_values()},
       {"out", "FILE", "write the plan here (JSON)", ""},
       {"png", "FILE",

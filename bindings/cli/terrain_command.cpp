@@ -38,16 +38,12 @@ void require_octree_name(const std::string& path) {
     throw Error("option '--out': '" + path + "' must end in .bt or .ot");
 }
 
-/// Splits a leading positional FILE off the words.
-std::string take_file(std::span<char* const>& argv, const char* sub) {
-  if (argv.empty() || std::string(argv[0]).rfind("--", 0) == 0) {
-    for (char* w : argv)
-      if (std::string(w) == "--help" || std::string(w) == "-h") return "";
+/// The terrain FILE `a` was given (after parsing, help not asked for).
+std::string terrain_file(const Args& a, const char* sub) {
+  const std::vector<std::string> file = a.words("FILE");
+  if (file.empty())
     throw Error(std::string("footfall terrain ") + sub + " needs a terrain FILE (.bt or .ot)");
-  }
-  std::string file = argv[0];
-  argv = argv.subspan(1);
-  return file;
+  return file.front();
 }
 
 void write_picture(const FootholdMap& map, const std::string& path) {
@@ -126,8 +122,7 @@ void write_cells_csv(const std::string& path, const FootholdMap& map) {
 int gen(std::span<char* const> argv) {
   std::vector<OptionSpec> specs{
       {"kind", "K", join_names(terrain::terrain_kind_names()), "flat",
-       one_of(terrain::terrain_kind_names(),
-              [](const std::string& n) { (void)terrain::terrain_kind_from_string(n); })},
+       one_of([](const std::string& n) { (void)terrain::terrain_kind_from_string(n); })},
       {"difficulty", "D", "0 (easiest) to 1 (hardest)", "0.3", number(0.0, 1.0)},
       {"seed", "S", "random seed", "1", seed_values()},
       {"length", "M", "length along x [m]", "6", number(0.1, 1000.0)},
@@ -239,16 +234,17 @@ auto naming_file(const std::string& file, F f) {
 }
 
 int info(std::span<char* const> argv) {
-  const std::string file = take_file(argv, "info");
   std::vector<OptionSpec> specs = sample_option_specs("the octree's resolution");
   specs.push_back({"json", "", "print JSON instead of text", ""});
   Args a("footfall terrain info FILE [--json]",
          "Summarises a terrain file and the footholds it samples into.", std::move(specs));
+  a.positional("FILE", false);
   a.parse(argv);
   if (a.help_requested()) {
     std::cout << a.help();
     return 0;
   }
+  const std::string file = terrain_file(a, "info");
   const terrain::Terrain t = load_terrain_file(file);
   const FootholdMap map = naming_file(file, [&] { return t.sample(sample_options(a, 0.0)); });
   print_info(file, t, map, a.flag("json"));
@@ -256,18 +252,19 @@ int info(std::span<char* const> argv) {
 }
 
 int sample(std::span<char* const> argv) {
-  const std::string file = take_file(argv, "sample");
   std::vector<OptionSpec> specs = sample_option_specs("the octree's resolution");
   specs.push_back(
       {"out", "FILE", "a .csv table of cells, a .pgm 16-bit height image or a .png picture", ""});
   specs.push_back({"png", "FILE", "also draw the footholds here (PNG)", ""});
   Args a("footfall terrain sample FILE --out OUT(.csv|.pgm|.png)",
          "Samples a terrain into its foothold grid and writes it out.", std::move(specs));
+  a.positional("FILE", false);
   a.parse(argv);
   if (a.help_requested()) {
     std::cout << a.help();
     return 0;
   }
+  const std::string file = terrain_file(a, "sample");
   if (!a.given("out") && !a.given("png")) throw Error("footfall terrain sample needs --out FILE");
   const std::string out = a.str("out");
   if (!out.empty() && !out.ends_with(".csv") && !out.ends_with(".pgm") && !out.ends_with(".png"))

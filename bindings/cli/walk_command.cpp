@@ -24,7 +24,7 @@ Args walk_args() {
       {"scorer", "NAME",
        join_names(scorer_kind_names()) + " (zero: the reward only; hand: hand-tuned)",
        std::string(to_string(ScorerKind::kLearned)),
-       one_of(scorer_kind_names(), [](const std::string& n) { (void)scorer_kind_from_string(n); })},
+       one_of([](const std::string& n) { (void)scorer_kind_from_string(n); })},
       {"steps", "N", "step budget of the walk", "1000", whole(0, 100'000'000)},
       {"seed", "S", "tie-break seed", "1", seed_values()},
       {"json", "FILE", "write steps, falls, min_margin, mean_margin here (JSON)", ""},

@@ -35,6 +35,10 @@ def expect_bad_input(result, *needles):
     (["train", "--quiet=1"], ["option '--quiet' takes no value"]),
     (["train", "--seed"], ["option '--seed' needs a value <S>"]),
     (["walk", "-x"], ["unknown option '-x'"]),
+    (["bench", "merge", "--out", "m", "--bogus", "s1"], ["unknown option '--bogus'"]),
+    (["bench", "merge", "--out", "m"], ["footfall bench merge needs the shard folders"]),
+    (["terrain", "info", "a.bt", "b.bt"], ["unexpected argument 'b.bt'"]),
+    (["terrain", "sample", "--out", "x.csv"], ["footfall terrain sample needs a terrain FILE"]),
 ])
 def test_a_bad_value_names_the_option(args, needles, tmp_path):
     expect_bad_input(run(*args, cwd=tmp_path), *needles)
