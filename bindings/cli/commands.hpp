@@ -6,10 +6,10 @@
 
 namespace footfall::cli {
 
-int train_command(std::span<char* const> argv);
-int walk_command(std::span<char* const> argv);
-int terrain_command(std::span<char* const> argv);
-int plan_command(std::span<char* const> argv);
-int bench_command(std::span<char* const> argv);
+[[nodiscard]] int train_command(std::span<char* const> argv);
+[[nodiscard]] int walk_command(std::span<char* const> argv);
+[[nodiscard]] int terrain_command(std::span<char* const> argv);
+[[nodiscard]] int plan_command(std::span<char* const> argv);
+[[nodiscard]] int bench_command(std::span<char* const> argv);
 
 }  // namespace footfall::cli

@@ -7,7 +7,7 @@
 namespace footfall::cli {
 
 /// True once SIGINT or SIGTERM arrived while an InterruptGuard was alive.
-bool interrupted();
+[[nodiscard]] bool interrupted();
 
 /// Installs the flag-setting handlers; restores the previous ones when gone.
 class InterruptGuard {

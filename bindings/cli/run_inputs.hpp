@@ -13,16 +13,17 @@
 namespace footfall::cli {
 
 /// "fnv1a64:<16 hex digits>" of `bytes`: tells a changed terrain file apart.
-std::string content_hash(std::string_view bytes);
+[[nodiscard]] std::string content_hash(std::string_view bytes);
 
 /// The inputs of a `footfall train` run of `preset` on `model`, built from `args`
 /// (--terrain, its sampling options, --start, --goal). Reads the terrain file
 /// again for its hash.
-RunInputs run_inputs(const Args& args, const StepModel& model, const std::string& preset);
+[[nodiscard]] RunInputs run_inputs(const Args& args, const StepModel& model,
+                                   const std::string& preset);
 
 /// The command that resumes `checkpoint` with the inputs `run` recorded:
 /// "footfall train --resume ck.json --terrain t.bt --start 0.4,0,0 --goal …".
-std::string resume_command(const std::string& checkpoint, const RunInputs& run);
+[[nodiscard]] std::string resume_command(const std::string& checkpoint, const RunInputs& run);
 
 /// @throws Error naming the checkpoint, the first input in which `now` differs
 /// from `saved`, both values, and the command that resumes it.

@@ -24,7 +24,7 @@ struct ScorerComparisonOptions {
 /// Runs the comparison and prints success rates (median steps of the
 /// successes) per terrain and scorer; writes every run to `json_path` when
 /// it is not empty. @throws Error for a suite or weights file that cannot be read.
-int compare_scorers(const ScorerComparisonOptions& options, bool quiet,
-                    const std::string& json_path);
+[[nodiscard]] int compare_scorers(const ScorerComparisonOptions& options, bool quiet,
+                                  const std::string& json_path);
 
 }  // namespace footfall::cli
