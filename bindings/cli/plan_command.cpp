@@ -16,6 +16,7 @@
 #include "footfall/name_table.hpp"
 #include "footfall/planners/footstep_planner.hpp"
 #include "footfall/planners/plan_drawing.hpp"
+#include "footfall/planners/plan_io.hpp"
 #include "footfall/terrain/terrain.hpp"
 #include "model_options.hpp"
 #include "scorer_comparison.hpp"
@@ -30,6 +31,13 @@ constexpr std::array<std::string_view, 1> kPresets{"scorers"};
 void check_preset(const std::string& name) {
   if (std::find(kPresets.begin(), kPresets.end(), name) == kPresets.end())
     throw Error("unknown preset '" + name + "' (expected " + join_names(kPresets) + ")");
+}
+
+/// A default time as the help shows it: "0.4", not "0.400000".
+std::string seconds_text(double s) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", s);
+  return text;
 }
 
 Args plan_args() {
@@ -75,7 +83,17 @@ Args plan_args() {
        std::string(planners::to_string(planners::kDefaultFootstepSearch)),
        one_of([](const std::string& n) { (void)planners::footstep_search_from_string(n); })},
       {"seed", "S", "seed of the body path and tie-breaks", "1", seed_values()},
-      {"out", "FILE", "write the plan here (JSON)", ""},
+      {"out", "FILE", "write the plan here, in --format", ""},
+      {"format", "NAME",
+       "the file --out writes: footfall (footfall.plan JSON with the request, COM track and "
+       "margins), ihmc (IHMC's QuadrupedTimedStepListMessage JSON) or csv (one row per "
+       "footstep); docs/planning.md",
+       std::string(planners::to_string(planners::PlanFormat::kFootfall)),
+       one_of([](const std::string& n) { (void)planners::plan_format_from_string(n); })},
+      {"shift-time", "S", "--format ihmc: the COM shift before each swing [s]",
+       seconds_text(planners::StepTiming{}.shift_s), number(1e-3, 1e3)},
+      {"swing-time", "S", "--format ihmc: each foot's swing [s]",
+       seconds_text(planners::StepTiming{}.swing_s), number(1e-3, 1e3)},
       {"png", "FILE",
        "draw the plan over the terrain here (PNG): axes in metres, scale bar, height colour "
        "bar, invalid cells by reason, body path, footsteps by leg, start, goal, legend, and a "
@@ -99,8 +117,8 @@ int plan_command(std::span<char* const> argv) {
     return 0;
   }
   if (a.given("preset")) {
-    for (const char* o :
-         {"terrain", "start", "goal", "scorer", "out", "png", "svg", "robot", "com", "grid"})
+    for (const char* o : {"terrain", "start", "goal", "scorer", "out", "format", "png", "svg",
+                          "robot", "com", "grid"})
       if (a.given(o))
         throw Error(std::string("option '--") + o + "' does not apply to --preset scorers");
     ScorerComparisonOptions c;
@@ -147,7 +165,13 @@ int plan_command(std::span<char* const> argv) {
               std::string(to_string(plan.status)).c_str(), std::string(to_string(scorer)).c_str(),
               plan.steps, plan.distance_to_goal_m, plan.path_length_m, plan.timings.total_s,
               plan.message.c_str());
-  if (a.given("out")) planners::save_plan(a.str("out"), plan, q);
+  if (a.given("out")) {
+    planners::StepTiming timing;
+    timing.shift_s = a.number("shift-time");
+    timing.swing_s = a.number("swing-time");
+    planners::save_plan(a.str("out"), plan, q, planners::plan_format_from_string(a.str("format")),
+                        timing);
+  }
   if (a.given("png"))
     planners::write_plan_picture(a.str("png"), planners::PictureFormat::kPng, q, plan);
   if (a.given("svg"))

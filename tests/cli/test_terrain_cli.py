@@ -239,6 +239,34 @@ def test_plan_writes_json_and_picture(tmp_path):
     assert a == b
 
 
+def test_plan_writes_ihmc_steps_and_a_footstep_csv(tmp_path):
+    t = tmp_path / "flat.bt"
+    assert run("terrain", "gen", "--kind", "flat", "--length", "6", "--width", "4", "--out",
+               t).returncode == 0
+    common = ["plan", "--terrain", t, "--start", "1,0,0", "--goal", "2.5,0", "--scorer", "hand"]
+    plan, ihmc, table = tmp_path / "plan.json", tmp_path / "steps.json", tmp_path / "steps.csv"
+    assert run(*common, "--out", plan).returncode == 0
+    r = run(*common, "--out", ihmc, "--format", "ihmc", "--shift-time", "0.3", "--swing-time", "0.5")
+    assert r.returncode == 0, r.stderr
+    assert run(*common, "--out", table, "--format", "csv").returncode == 0
+    footsteps = json.loads(plan.read_text())["footsteps"]
+    steps = json.loads(ihmc.read_text())[
+        "controller_msgs::msg::dds_::QuadrupedTimedStepListMessage_"]["quadruped_step_list"]
+    assert len(steps) == len(footsteps) - 4
+    quadrant = {"LF": 0, "RF": 1, "RH": 2, "LH": 3}
+    for k, (step, foot) in enumerate(zip(steps, footsteps[4:])):
+        message = step["quadruped_step_message"]
+        assert message["robot_quadrant"] == quadrant[foot["leg"]]
+        assert [message["goal_position"][a] for a in "xyz"] == pytest.approx(foot["position"])
+        assert step["time_interval"]["start_time"] == pytest.approx(0.3 + 0.8 * k)
+    rows = table.read_text().splitlines()
+    assert rows[0] == "step_index,leg,x,y,z,normal_x,normal_y,normal_z"
+    assert len(rows) == len(footsteps) + 1
+    expect_bad_input(run(*common, "--out", ihmc, "--format", "xml"), "--format", "ihmc")
+    expect_bad_input(run(*common, "--out", ihmc, "--format", "ihmc", "--swing-time", "0"),
+                     "--swing-time")
+
+
 def test_plan_failures_are_statuses_and_bad_input_exits_2(tmp_path):
     t = tmp_path / "flat.bt"
     run("terrain", "gen", "--kind", "flat", "--out", t)
