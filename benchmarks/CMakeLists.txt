@@ -7,17 +7,25 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 add_library(footfall_bench SHARED
+  suite/src/bench_json.cpp
   suite/src/charts.cpp
-  suite/src/outputs.cpp
+  suite/src/merge_outputs.cpp
+  suite/src/ompl_log.cpp
+  suite/src/output_folder.cpp
+  suite/src/plots.cpp
   suite/src/report.cpp
   suite/src/run_suite.cpp
   suite/src/runs_csv.cpp
   suite/src/stats.cpp
   suite/src/suite_fields.cpp
+  suite/src/suite_info.cpp
   suite/src/suite_manifest.cpp
   suite/src/suite_pairs.cpp
   suite/src/suite_runs.cpp
   suite/src/suite_terrains.cpp
+  suite/src/summary.cpp
+  suite/src/summary_cells.cpp
+  suite/src/write_outputs.cpp
 )
 add_library(footfall::bench ALIAS footfall_bench)
 set_target_properties(footfall_bench PROPERTIES OUTPUT_NAME footfall_bench

@@ -2,7 +2,7 @@
 /// @file
 /// runs.csv's column table, for footfall's own writers that follow it: the
 /// CSV header, writer and reader (runs_csv.cpp), the OMPL log's per-run
-/// properties (outputs.cpp) and Python's rows (bindings/python). A new
+/// properties (ompl_log.cpp) and Python's rows (bindings/python). A new
 /// column is one row of the table in runs_csv.cpp. Not installed.
 
 #include <cstdint>
