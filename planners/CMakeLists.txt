@@ -8,7 +8,7 @@ list(GET OMPL_LIBRARIES 0 FOOTFALL_OMPL_CORE_LIBRARY)
 
 find_package(nlohmann_json 3 REQUIRED)
 
-# cairo draws the plan pictures (PNG and SVG), inside plan_drawing.cpp only.
+# cairo draws the plan pictures (PNG and SVG), inside plan_drawing*.cpp only.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
@@ -24,6 +24,9 @@ add_library(footfall_planners SHARED
   src/footstep_search.cpp
   src/plan_body_path.cpp
   src/plan_drawing.cpp
+  src/plan_drawing_frame.cpp
+  src/plan_drawing_layout.cpp
+  src/plan_drawing_world.cpp
   src/plan_io.cpp
   src/plan_refusal.cpp
   src/plan_start.cpp
