@@ -4,10 +4,12 @@ find_package(octomap REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 add_library(footfall_terrain SHARED
+  src/column_heights.cpp
   src/generators.cpp
   src/hard_heights.cpp
   src/kind_heights.cpp
   src/heightmap.cpp
+  src/octree_checks.cpp
   src/terrain.cpp
 )
 add_library(footfall::terrain ALIAS footfall_terrain)

@@ -129,59 +129,59 @@ void GeneratorOptions::validate() const {
   check_override(*this, corridor_width_m, "corridor_width_m", width_m, {K::kCorridor});
 }
 
-KindParameters kind_parameters(TerrainKind kind, double d, double scale) {
-  KindParameters p;
+KindParameters kind_parameters(TerrainKind kind, double difficulty, double scale) {
+  KindParameters parameters;
   switch (kind) {
     case TerrainKind::kFlat:
       break;
     case TerrainKind::kSlope:
-      p.slope_rad = std::atan(0.35 * d);
+      parameters.slope_rad = std::atan(0.35 * difficulty);
       break;
     case TerrainKind::kRough:
-      p.noise_m = scale * (0.01 + 0.05 * d);
+      parameters.noise_m = scale * (0.01 + 0.05 * difficulty);
       break;
     case TerrainKind::kStairsUp:
     case TerrainKind::kStairsDown:
     case TerrainKind::kPyramid:
-      p.step_height_m = scale * (0.02 + 0.055 * d);
-      p.tread_m = scale * 0.30;
+      parameters.step_height_m = scale * (0.02 + 0.055 * difficulty);
+      parameters.tread_m = scale * 0.30;
       break;
     case TerrainKind::kSteppingStones:
-      p.stone_m = scale * (0.30 - 0.15 * d);
-      p.gap_m = scale * (0.02 + 0.10 * d);
+      parameters.stone_m = scale * (0.30 - 0.15 * difficulty);
+      parameters.gap_m = scale * (0.02 + 0.10 * difficulty);
       break;
     case TerrainKind::kGaps:
-      p.gap_m = scale * (0.02 + 0.10 * d);
+      parameters.gap_m = scale * (0.02 + 0.10 * difficulty);
       break;
     case TerrainKind::kBlocks:
-      p.step_height_m = scale * (0.01 + 0.05 * d);
+      parameters.step_height_m = scale * (0.01 + 0.05 * difficulty);
       break;
     case TerrainKind::kRisers:
-      p.step_height_m = scale * (0.04 + 0.04 * d);
-      p.tread_m = scale * (0.6 - 0.2 * d);
+      parameters.step_height_m = scale * (0.04 + 0.04 * difficulty);
+      parameters.tread_m = scale * (0.6 - 0.2 * difficulty);
       break;
     case TerrainKind::kPlatforms:
-      p.platform_m = scale * (0.8 - 0.2 * d);
-      p.gap_m = scale * (0.04 + 0.12 * d);
-      p.step_height_m = scale * 0.08 * d;
+      parameters.platform_m = scale * (0.8 - 0.2 * difficulty);
+      parameters.gap_m = scale * (0.04 + 0.12 * difficulty);
+      parameters.step_height_m = scale * 0.08 * difficulty;
       break;
     case TerrainKind::kCinderBlocks:
-      p.block_m = scale * 0.4;
-      p.step_height_m = scale * 0.15;
-      p.tilt_rad = d * 15.0 * std::numbers::pi / 180.0;
-      p.layers = 1 + static_cast<int>(std::lround(2.0 * d));
+      parameters.block_m = scale * 0.4;
+      parameters.step_height_m = scale * 0.15;
+      parameters.tilt_rad = difficulty * 15.0 * std::numbers::pi / 180.0;
+      parameters.layers = 1 + static_cast<int>(std::lround(2.0 * difficulty));
       break;
     case TerrainKind::kCorridor:
-      p.corridor_m = scale * (0.5 - 0.24 * d);
+      parameters.corridor_m = scale * (0.5 - 0.24 * difficulty);
       break;
     case TerrainKind::kWall:
-      p.step_height_m = scale * 0.16;
+      parameters.step_height_m = scale * 0.16;
       break;
     case TerrainKind::kWideGap:
-      p.gap_m = scale * 0.48;
+      parameters.gap_m = scale * 0.48;
       break;
   }
-  return p;
+  return parameters;
 }
 
 KindParameters kind_parameters(const GeneratorOptions& o) {

@@ -114,6 +114,35 @@ HeightGrid read_pgm_heightmap(const std::string& path, const HeightmapImport& im
   return g;
 }
 
+namespace {
+
+/// One line of heights, comma separated; an empty field is no support (NaN).
+std::vector<float> csv_row(const std::string& path, std::string_view line, int line_no,
+                           const HeightmapImport& im) {
+  std::vector<float> row;
+  for (std::size_t first = 0;;) {
+    std::size_t end = line.find(',', first);
+    if (end == std::string_view::npos) end = line.size();
+    std::string_view field = line.substr(first, end - first);
+    while (!field.empty() && field.front() == ' ') field.remove_prefix(1);
+    while (!field.empty() && field.back() == ' ') field.remove_suffix(1);
+    if (field.empty()) {
+      row.push_back(std::numeric_limits<float>::quiet_NaN());  // no support
+    } else {
+      double value = 0.0;
+      const auto r = std::from_chars(field.data(), field.data() + field.size(), value);
+      if (r.ec != std::errc() || r.ptr != field.data() + field.size() || !std::isfinite(value))
+        bad(path, "line " + std::to_string(line_no) + ", column " + std::to_string(row.size() + 1) +
+                      ": " + quote_name(field) + " is not a finite height in metres");
+      row.push_back(static_cast<float>(value + im.z_offset_m));
+    }
+    if (end == line.size()) return row;
+    first = end + 1;
+  }
+}
+
+}  // namespace
+
 HeightGrid read_csv_heightmap(const std::string& path, const HeightmapImport& im) {
   check_import(path, im, false);
   const std::string data = io::read_file(path, "heightmap");
@@ -128,28 +157,7 @@ HeightGrid read_csv_heightmap(const std::string& path, const HeightmapImport& im
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
     if (line.empty() || line.front() == '#') continue;
-    std::vector<float> row;
-    std::size_t a = 0;
-    while (true) {
-      std::size_t b = line.find(',', a);
-      if (b == std::string_view::npos) b = line.size();
-      std::string_view field = line.substr(a, b - a);
-      while (!field.empty() && field.front() == ' ') field.remove_prefix(1);
-      while (!field.empty() && field.back() == ' ') field.remove_suffix(1);
-      if (field.empty()) {
-        row.push_back(std::numeric_limits<float>::quiet_NaN());  // no support
-      } else {
-        double v = 0.0;
-        const auto r = std::from_chars(field.data(), field.data() + field.size(), v);
-        if (r.ec != std::errc() || r.ptr != field.data() + field.size() || !std::isfinite(v))
-          bad(path, "line " + std::to_string(line_no) + ", column " +
-                        std::to_string(row.size() + 1) + ": " + quote_name(field) +
-                        " is not a finite height in metres");
-        row.push_back(static_cast<float>(v + im.z_offset_m));
-      }
-      if (b == line.size()) break;
-      a = b + 1;
-    }
+    std::vector<float> row = csv_row(path, line, line_no, im);
     if (!rows.empty() && row.size() != rows.front().size())
       bad(path, "line " + std::to_string(line_no) + " has " + std::to_string(row.size()) +
                     " columns, the first row has " + std::to_string(rows.front().size()));
@@ -212,30 +220,49 @@ void write_csv_heightmap(const std::string& path, const HeightGrid& g) {
   io::write_file_atomic(path, out.str());
 }
 
-HeightGrid read_ihmc_heightmap(const std::string& path) {
-  const std::string text = io::read_file(path, "IHMC height map");  // under kMaxInputBytes
-  const auto fail = [&](const std::string& what) -> void {
-    throw Error("IHMC height map " + quote_name(path) + ": " + what);
-  };
-  nlohmann::json doc = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
-  if (doc.is_discarded()) fail("not valid JSON");
+namespace {
+
+[[noreturn]] void ihmc_fail(const std::string& path, const std::string& what) {
+  throw Error("IHMC height map " + quote_name(path) + ": " + what);
+}
+
+/// The message: the one value of the document's one key (the message type name).
+const nlohmann::json& ihmc_message(const std::string& path, const nlohmann::json& doc) {
+  if (doc.is_discarded()) ihmc_fail(path, "not valid JSON");
   if (!doc.is_object() || doc.size() != 1)
-    fail("expected one object keyed by the message type name");
-  const nlohmann::json& m = doc.begin().value();
-  if (!m.is_object()) fail("the message is not an object");
+    ihmc_fail(path, "expected one object keyed by the message type name");
+  const nlohmann::json& message = doc.begin().value();
+  if (!message.is_object()) ihmc_fail(path, "the message is not an object");
+  return message;
+}
+
+/// The grid a message declares. IHMC's HeightMapTools: centre index
+/// c = round(size / (2 res)), N = 2c + 1 cells a side, key = xi + yi·N,
+/// cell centre = (index − c)·res + centre.
+struct IhmcGrid {
+  double resolution_m, size_m, centre_x_m, centre_y_m, ground_m;
+
+  long long centre_index() const { return std::llround(size_m / (2.0 * resolution_m)); }
+  long long side() const { return 2 * centre_index() + 1; }
+};
+
+IhmcGrid ihmc_grid(const std::string& path, const nlohmann::json& message) {
   const auto number = [&](const char* key) {
-    if (!m.contains(key) || !m.at(key).is_number())
-      fail(std::string("missing number '") + key + "'");
-    const double v = m.at(key).get<double>();
-    if (!std::isfinite(v)) fail(std::string("'") + key + "' is not finite");
-    return v;
+    if (!message.contains(key) || !message.at(key).is_number())
+      ihmc_fail(path, std::string("missing number '") + key + "'");
+    const double value = message.at(key).get<double>();
+    if (!std::isfinite(value)) ihmc_fail(path, std::string("'") + key + "' is not finite");
+    return value;
   };
-  const double res = number("xy_resolution");
-  const double size = number("grid_size_xy");
-  const double cx = number("grid_center_x"), cy = number("grid_center_y");
-  const double ground = number("estimated_ground_height");
-  if (!(res > 0.0)) fail("xy_resolution must be positive, got " + std::to_string(res));
-  if (!(size > 0.0)) fail("grid_size_xy must be positive, got " + std::to_string(size));
+  IhmcGrid grid{};
+  grid.resolution_m = number("xy_resolution");
+  grid.size_m = number("grid_size_xy");
+  grid.centre_x_m = number("grid_center_x");
+  grid.centre_y_m = number("grid_center_y");
+  grid.ground_m = number("estimated_ground_height");
+  const double res = grid.resolution_m, size = grid.size_m;
+  if (!(res > 0.0)) ihmc_fail(path, "xy_resolution must be positive, got " + std::to_string(res));
+  if (!(size > 0.0)) ihmc_fail(path, "grid_size_xy must be positive, got " + std::to_string(size));
   // N = 2·round(size / (2 res)) + 1 cells a side, checked before it is an integer.
   const double side = 2.0 * std::round(size / (2.0 * res)) + 1.0;
   if (!(side * side <= static_cast<double>(kMaxIhmcCells))) {
@@ -244,28 +271,27 @@ HeightGrid read_ihmc_heightmap(const std::string& path) {
                   "grid_size_xy %g at xy_resolution %g makes %.6g x %.6g cells, over the limit "
                   "of %zu cells",
                   size, res, side, side, kMaxIhmcCells);
-    fail(text);
+    ihmc_fail(path, text);
   }
-  if (!m.contains("keys") || !m.at("keys").is_array() || !m.contains("heights") ||
-      !m.at("heights").is_array())
-    fail("missing arrays 'keys' and 'heights'");
-  const auto& keys = m.at("keys");
-  const auto& heights = m.at("heights");
+  return grid;
+}
+
+/// Sets each keyed cell's height; the others keep the ground height.
+void set_keyed_heights(const std::string& path, const nlohmann::json& message, long long n,
+                       HeightGrid& g) {
+  if (!message.contains("keys") || !message.at("keys").is_array() || !message.contains("heights") ||
+      !message.at("heights").is_array())
+    ihmc_fail(path, "missing arrays 'keys' and 'heights'");
+  const auto& keys = message.at("keys");
+  const auto& heights = message.at("heights");
   if (keys.size() != heights.size())
-    fail(std::to_string(keys.size()) + " keys but " + std::to_string(heights.size()) + " heights");
-  // IHMC's HeightMapTools: centre index c = round(size / (2 res)), N = 2c + 1
-  // cells a side, key = xi + yi·N, cell centre = (index − c)·res + centre.
-  const long long c = std::llround(size / (2.0 * res));
-  const long long n = 2 * c + 1;
-  HeightGrid g;
-  g.geometry.cell_m = res;
-  g.geometry.nx = g.geometry.ny = static_cast<int>(n);
-  g.geometry.origin_W = {cx - (static_cast<double>(c) + 0.5) * res,
-                         cy - (static_cast<double>(c) + 0.5) * res};
-  g.height_m.assign(g.geometry.cell_count(), static_cast<float>(ground));
+    ihmc_fail(path, std::to_string(keys.size()) + " keys but " + std::to_string(heights.size()) +
+                        " heights");
   for (std::size_t k = 0; k < keys.size(); ++k) {
-    if (!keys[k].is_number_integer()) fail("key " + std::to_string(k) + " is not an integer");
-    if (!heights[k].is_number()) fail("height " + std::to_string(k) + " is not a number");
+    if (!keys[k].is_number_integer())
+      ihmc_fail(path, "key " + std::to_string(k) + " is not an integer");
+    if (!heights[k].is_number())
+      ihmc_fail(path, "height " + std::to_string(k) + " is not a number");
     // An unsigned key over LLONG_MAX is read as unsigned: never wrapped to a negative.
     const bool huge = keys[k].is_number_unsigned() &&
                       keys[k].get<unsigned long long>() >
@@ -273,11 +299,29 @@ HeightGrid read_ihmc_heightmap(const std::string& path) {
     const long long key = huge ? -1 : keys[k].get<long long>();
     const double h = heights[k].get<double>();
     if (huge || key < 0 || key >= n * n)
-      fail("key " + keys[k].dump() + " is off the " + std::to_string(n) + " x " +
-           std::to_string(n) + " grid");
-    if (!std::isfinite(h)) fail("height " + std::to_string(k) + " is not finite");
+      ihmc_fail(path, "key " + keys[k].dump() + " is off the " + std::to_string(n) + " x " +
+                          std::to_string(n) + " grid");
+    if (!std::isfinite(h)) ihmc_fail(path, "height " + std::to_string(k) + " is not finite");
     g.height_m[static_cast<std::size_t>(key)] = static_cast<float>(h);  // key = xi + yi·N
   }
+}
+
+}  // namespace
+
+HeightGrid read_ihmc_heightmap(const std::string& path) {
+  const std::string text = io::read_file(path, "IHMC height map");  // under kMaxInputBytes
+  const nlohmann::json doc = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  const nlohmann::json& message = ihmc_message(path, doc);
+  const IhmcGrid grid = ihmc_grid(path, message);
+  const long long c = grid.centre_index();
+  const long long n = grid.side();
+  HeightGrid g;
+  g.geometry.cell_m = grid.resolution_m;
+  g.geometry.nx = g.geometry.ny = static_cast<int>(n);
+  g.geometry.origin_W = {grid.centre_x_m - (static_cast<double>(c) + 0.5) * grid.resolution_m,
+                         grid.centre_y_m - (static_cast<double>(c) + 0.5) * grid.resolution_m};
+  g.height_m.assign(g.geometry.cell_count(), static_cast<float>(grid.ground_m));
+  set_keyed_heights(path, message, n, g);
   return g;
 }
 

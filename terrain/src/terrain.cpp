@@ -18,13 +18,21 @@
 #include <sstream>
 #include <vector>
 
+#include "column_heights.hpp"
 #include "footfall/error.hpp"
 #include "footfall/io/atomic_file.hpp"
 #include "footfall/terrain/heightmap.hpp"
+#include "octree_checks.hpp"
 
 namespace footfall::terrain {
 
 namespace {
+
+using detail::check_binary_octree;
+using detail::check_full_octree;
+using detail::check_resolution;
+using detail::header_resolution;
+using detail::read_header;
 
 constexpr double kBytesPerVoxel = 100.0;  // OcTreeNode plus its share of inner nodes, measured
 
@@ -88,153 +96,6 @@ class OctomapOutput {
   int saved_{-1};
 };
 
-/// Checks a full (.ot) file's structure before OctoMap reads it. OctoMap's
-/// reader recurses once per child bit and does not check the stream: a
-/// truncated or garbled file makes it read uninitialised child bits and
-/// recurse until the stack overflows (found by the ASan run). Here the node
-/// stream is walked without recursion: every node is a 4-byte log-odds value
-/// and a child-bit byte, no deeper than the tree's 16 levels, and the count
-/// must match the header's `size`.
-void check_full_octree(const std::string& path, const std::string& bytes) {
-  const auto bad = [&](const std::string& what) {
-    throw Error("octree file " + quote_name(path) + ": " + what);
-  };
-  std::size_t pos = 0;
-  const auto next_line = [&]() -> std::string_view {
-    const std::size_t end = bytes.find('\n', pos);
-    if (end == std::string::npos) bad("not a readable octree (.ot): the header has no 'data' line");
-    std::string_view line(bytes.data() + pos, end - pos);
-    pos = end + 1;
-    return line;
-  };
-  if (next_line().rfind("# Octomap OcTree file", 0) != 0)
-    bad("not a readable octree (.ot): wrong first line");
-  std::string id;
-  long long size = -1;
-  for (std::string_view line = next_line(); line != "data"; line = next_line()) {
-    if (line.rfind("id ", 0) == 0) id = std::string(line.substr(3));
-    if (line.rfind("size ", 0) == 0) {
-      const std::string v(line.substr(5));
-      char* end = nullptr;
-      size = std::strtoll(v.c_str(), &end, 10);
-      if (end == v.c_str() || *end != '\0' || size < 0)
-        bad("not a readable octree (.ot): bad size");
-    }
-  }
-  if (id != "OcTree")
-    bad("holds a " + (id.empty() ? std::string("tree without an id") : printable(id)) +
-        ", not an occupancy OcTree");
-  constexpr int kMaxDepth = 16;  // OcTree's tree_depth
-  constexpr std::size_t kNodeBytes = sizeof(float) + 1;
-  std::vector<std::pair<int, unsigned>> stack;  // (depth, child bits still to visit)
-  long long nodes = 0;
-  int depth = 0;
-  while (true) {
-    if (bytes.size() - pos < kNodeBytes)
-      bad("truncated or damaged octree data (.ot): the node stream ends early");
-    const auto bits = static_cast<unsigned char>(bytes[pos + sizeof(float)]);
-    pos += kNodeBytes;
-    if (++nodes > size) bad("truncated or damaged octree data (.ot): more nodes than 'size'");
-    if (bits != 0) {
-      if (depth >= kMaxDepth) bad("truncated or damaged octree data (.ot): a leaf with children");
-      stack.emplace_back(depth, bits);
-    }
-    // The next node is the first child still to visit, depth-first.
-    while (!stack.empty() && stack.back().second == 0) stack.pop_back();
-    if (stack.empty()) break;
-    unsigned& rest = stack.back().second;
-    rest &= rest - 1;  // that child is visited next
-    depth = stack.back().first + 1;
-  }
-  if (nodes != size)
-    bad("truncated or damaged octree data (.ot): " + std::to_string(nodes) +
-        " nodes, the header says " + std::to_string(size));
-}
-
-/// Refuses a resolution outside [kMinResolutionM, kMaxResolutionM] before
-/// OctoMap builds anything from it: a tiny one makes sampling take days, a
-/// huge one overflows the bounds.
-void check_resolution(const std::string& path, double res) {
-  if (res >= kMinResolutionM && res <= kMaxResolutionM) return;
-  std::ostringstream m;
-  m << "octree file " << quote_name(path) << ": resolution " << res
-    << " m is outside the supported " << kMinResolutionM << ".." << kMaxResolutionM << " m";
-  throw Error(m.str());
-}
-
-/// The value of the header line `key value` (before the `data` line), read
-/// from `bytes`; `pos` ends just after the `data` line. @throws Error when
-/// the header has no `data` line or the first line is not `first`.
-std::map<std::string, std::string> read_header(const std::string& path, const std::string& bytes,
-                                               std::string_view first, std::size_t& pos,
-                                               const char* kind) {
-  const auto bad = [&](const std::string& what) {
-    throw Error("octree file " + quote_name(path) + ": not a readable " + kind + ": " + what);
-  };
-  std::map<std::string, std::string> fields;
-  pos = 0;
-  for (int line_no = 0;; ++line_no) {
-    const std::size_t end = bytes.find('\n', pos);
-    if (end == std::string::npos) bad("bad header, truncated or damaged data");
-    std::string_view line(bytes.data() + pos, end - pos);
-    pos = end + 1;
-    if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-    if (line_no == 0 && line.rfind(first, 0) != 0) bad("bad header, wrong first line");
-    if (line == "data") return fields;
-    const std::size_t space = line.find(' ');
-    if (!line.starts_with('#') && space != std::string_view::npos)
-      fields[std::string(line.substr(0, space))] = std::string(line.substr(space + 1));
-  }
-}
-
-/// The resolution a header declares. @throws Error when it is missing, not a
-/// number or outside the supported range.
-double header_resolution(const std::string& path, const std::map<std::string, std::string>& h) {
-  const auto it = h.find("res");
-  if (it == h.end()) throw Error("octree file " + quote_name(path) + ": the header has no 'res'");
-  char* end = nullptr;
-  const double res = std::strtod(it->second.c_str(), &end);
-  if (end == it->second.c_str() || *end != '\0')
-    throw Error("octree file " + quote_name(path) + ": resolution " + quote_name(it->second) +
-                " is not a number");
-  check_resolution(path, res);
-  return res;
-}
-
-/// Checks a binary (.bt) file's node stream before OctoMap reads it, as
-/// check_full_octree does for .ot: every node is two bytes of 2-bit child
-/// codes (11 = a child with children, read next, depth-first). OctoMap does
-/// not notice a stream cut by a byte or two.
-void check_binary_octree(const std::string& path, const std::string& bytes, std::size_t pos) {
-  const auto bad = [&](const std::string& what) {
-    throw Error("octree file " + quote_name(path) +
-                ": not a readable binary octree (.bt): truncated or damaged data (" + what + ")");
-  };
-  constexpr int kMaxDepth = 16;
-  std::vector<std::pair<int, unsigned>> stack;  // (depth, inner children still to visit)
-  int depth = 0;
-  while (true) {
-    if (bytes.size() - pos < 2) bad("the node stream ends early");
-    const auto lo = static_cast<unsigned char>(bytes[pos]);
-    const auto hi = static_cast<unsigned char>(bytes[pos + 1]);
-    pos += 2;
-    unsigned inner = 0;
-    for (unsigned i = 0; i < 4; ++i) {
-      if (((lo >> (2 * i)) & 3U) == 3U) inner |= 1U << i;
-      if (((hi >> (2 * i)) & 3U) == 3U) inner |= 1U << (i + 4);
-    }
-    if (inner != 0) {
-      if (depth >= kMaxDepth) bad("a leaf with children");
-      stack.emplace_back(depth, inner);
-    }
-    while (!stack.empty() && stack.back().second == 0) stack.pop_back();
-    if (stack.empty()) break;
-    unsigned& rest = stack.back().second;
-    rest &= rest - 1;
-    depth = stack.back().first + 1;
-  }
-}
-
 std::unique_ptr<octomap::OcTree> read_binary_tree(const std::string& path,
                                                   const std::string& bytes) {
   std::size_t pos = 0;
@@ -286,23 +147,6 @@ std::unique_ptr<octomap::OcTree> read_tree(const std::string& path) {
   check_resolution(path, tree->getResolution());
   return tree;
 }
-
-/// Refuses a sampling grid of nx × ny columns over kMaxSampleColumns before
-/// any work (and before the counts are converted to int).
-void check_sample_size(double nx, double ny, double cell_m) {
-  if (nx * ny <= static_cast<double>(kMaxSampleColumns)) return;
-  std::ostringstream m;
-  m.precision(15);
-  m << "terrain sample: a " << nx << " x " << ny << " grid of " << cell_m
-    << " m cells is over the limit of " << kMaxSampleColumns << " columns; use a coarser cell";
-  throw Error(m.str());
-}
-
-/// An occupied z-interval of one grid column.
-struct Span {
-  std::uint32_t column;
-  float z_lo, z_hi;
-};
 
 }  // namespace
 
@@ -445,9 +289,8 @@ HeightGrid Terrain::heights(const SampleOptions& options) const {
   const octomap::OcTree& tree = *impl_->tree;
   if (tree.getNumLeafNodes() == 0) throw Error("terrain: the octree is empty");
   const double res = tree.getResolution();
-  const double cell = options.cell_m > 0.0 ? options.cell_m : res;
   Eigen::Vector2d lo = options.min_W, hi = options.max_W;
-  if (!(lo.x() < hi.x() && lo.y() < hi.y())) {
+  if (!(lo.x() < hi.x() && lo.y() < hi.y())) {  // no window: the whole octree
     double x0, y0, z0, x1, y1, z1;
     tree.getMetricMin(x0, y0, z0);
     tree.getMetricMax(x1, y1, z1);
@@ -455,91 +298,18 @@ HeightGrid Terrain::heights(const SampleOptions& options) const {
     hi = {x1, y1};
   }
   HeightGrid g;
-  g.geometry.cell_m = cell;
-  // Aligned with the voxel boundaries, which lie on multiples of the resolution.
-  g.geometry.origin_W = {std::floor(lo.x() / cell + 1e-9) * cell,
-                         std::floor(lo.y() / cell + 1e-9) * cell};
-  const double nx = std::max(1.0, std::ceil((hi.x() - g.geometry.origin_W.x()) / cell - 1e-9));
-  const double ny = std::max(1.0, std::ceil((hi.y() - g.geometry.origin_W.y()) / cell - 1e-9));
-  check_sample_size(nx, ny, cell);
-  g.geometry.nx = static_cast<int>(nx);
-  g.geometry.ny = static_cast<int>(ny);
+  g.geometry = detail::sample_geometry(lo, hi, options.cell_m > 0.0 ? options.cell_m : res);
   check_foothold_budget(g.geometry, options.foothold, "terrain sample");
-  const GridGeometry& geo = g.geometry;
-
   // Every occupied leaf becomes a z-span in each column whose centre it covers
   // (or in the one column holding it, when a leaf is smaller than a cell).
-  // OctoMap gives leaf centres as floats (about 1e-7 relative error): a
-  // column centre on a leaf boundary must not fall between the two leaves.
-  constexpr double kEps = 1e-4;  // in cells
-  std::vector<Span> spans;
+  std::vector<detail::Span> spans;
   spans.reserve(tree.getNumLeafNodes());
   for (auto it = tree.begin_leafs(); it != tree.end_leafs(); ++it) {
     if (!tree.isNodeOccupied(*it)) continue;
-    const double size = it.getSize();
     const octomap::point3d p = it.getCoordinate();
-    const double u = (p.x() - geo.origin_W.x()) / cell, v = (p.y() - geo.origin_W.y()) / cell;
-    const double half = 0.5 * size / cell;
-    int i0, i1, j0, j1;
-    if (size < cell) {
-      // Every column the leaf overlaps: a column wider than the voxels may
-      // hold no voxel centre of a layer when the two grids do not align.
-      i0 = static_cast<int>(std::floor(u - half + kEps));
-      i1 = static_cast<int>(std::ceil(u + half - kEps)) - 1;
-      j0 = static_cast<int>(std::floor(v - half + kEps));
-      j1 = static_cast<int>(std::ceil(v + half - kEps)) - 1;
-    } else {
-      // A column centre on the boundary of two leaves belongs to both.
-      i0 = static_cast<int>(std::ceil(u - half - 0.5 - kEps));
-      i1 = static_cast<int>(std::ceil(u + half - 0.5 + kEps)) - 1;
-      j0 = static_cast<int>(std::ceil(v - half - 0.5 - kEps));
-      j1 = static_cast<int>(std::ceil(v + half - 0.5 + kEps)) - 1;
-    }
-    i0 = std::max(i0, 0);
-    j0 = std::max(j0, 0);
-    i1 = std::min(i1, geo.nx - 1);
-    j1 = std::min(j1, geo.ny - 1);
-    const auto z_lo = static_cast<float>(p.z() - 0.5 * size);
-    const auto z_hi = static_cast<float>(p.z() + 0.5 * size);
-    if (spans.size() + static_cast<std::size_t>(std::max(0, i1 - i0 + 1)) *
-                           static_cast<std::size_t>(std::max(0, j1 - j0 + 1)) >
-        kMaxSampleSpans)
-      throw Error("terrain sample: the octree's leaves cover over the limit of " +
-                  std::to_string(kMaxSampleSpans) + " grid columns in all; use a coarser " +
-                  "cell or a smaller window");
-    for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i)
-        spans.push_back({static_cast<std::uint32_t>(j * geo.nx + i), z_lo, z_hi});
+    detail::add_leaf_spans(spans, {p.x(), p.y(), p.z()}, it.getSize(), g.geometry);
   }
-  std::sort(spans.begin(), spans.end(), [](const Span& a, const Span& b) {
-    return a.column != b.column ? a.column < b.column : a.z_lo < b.z_lo;
-  });
-
-  g.height_m.assign(geo.cell_count(), std::numeric_limits<float>::quiet_NaN());
-  const float touch = static_cast<float>(1e-3 * res);
-  std::vector<Span> blocks;  // merged spans of one column, bottom up
-  for (std::size_t a = 0; a < spans.size();) {
-    std::size_t b = a;
-    blocks.clear();
-    for (; b < spans.size() && spans[b].column == spans[a].column; ++b) {
-      if (!blocks.empty() && spans[b].z_lo <= blocks.back().z_hi + touch)
-        blocks.back().z_hi = std::max(blocks.back().z_hi, spans[b].z_hi);
-      else
-        blocks.push_back(spans[b]);
-    }
-    // The highest block top under the ceiling limit with enough room above.
-    for (std::size_t k = blocks.size(); k-- > 0;) {
-      const double top = blocks[k].z_hi;
-      if (top > options.max_surface_z_m) continue;
-      const double room = k + 1 < blocks.size() ? blocks[k + 1].z_lo - top
-                                                : std::numeric_limits<double>::infinity();
-      if (room >= options.ceiling_clearance_m) {
-        g.height_m[spans[a].column] = static_cast<float>(top);
-        break;
-      }
-    }
-    a = b;
-  }
+  detail::fill_surface_heights(spans, res, options, g);
   return g;
 }
 
