@@ -206,12 +206,108 @@ Size chart_size(std::size_t groups, std::size_t series) {
 
 io::Rgb scorer_colour(std::size_t index) { return kScorerColours[index % kScorerColours.size()]; }
 
+namespace {
+
+/// Where the plot area ends on the right, and each group's width [px].
+struct PlotArea {
+  double right;
+  int group_width;
+};
+
+void draw_titles(const Writer& w, const Chart& c, const Size& size) {
+  w.text(kPad, kPad + kTitleSize, w.fit(c.title, kTitleSize, size.width - 2 * kPad, true),
+         kTitleSize, true);
+  w.text(kPad, kPad + kTitleSize + 8.0 + kTextSize,
+         w.fit(c.subtitle, kTextSize, size.width - 2 * kPad), kTextSize, false, 0.0, kGrey);
+}
+
+/// The y ticks with their grid lines and labels, the zero line, and the
+/// dashed line that sets "all" (the last group) apart from the kinds.
+void draw_grid(cairo_t* cr, const Writer& w, const Chart& c, const Axis& axis,
+               const PlotArea& plot) {
+  cairo_set_line_width(cr, 1.0);
+  for (const auto& [value, label] : axis.ticks) {
+    const double y = std::round(axis.pixel(value)) + 0.5;
+    cairo_move_to(cr, kLeft, y);
+    cairo_line_to(cr, plot.right, y);
+    set_colour(cr, kGrid);
+    cairo_stroke(cr);
+    cairo_move_to(cr, kLeft - 5.0, y);
+    cairo_line_to(cr, kLeft, y);
+    set_colour(cr, kBlack);
+    cairo_stroke(cr);
+    w.text(kLeft - 8.0, y + 0.35 * kTickSize, label, kTickSize, false, 1.0);
+  }
+  if (!axis.log && axis.lo < 0.0 && axis.hi > 0.0) {  // the zero line
+    const double y = std::round(axis.pixel(0.0)) + 0.5;
+    cairo_move_to(cr, kLeft, y);
+    cairo_line_to(cr, plot.right, y);
+    set_colour(cr, kGrey);
+    cairo_stroke(cr);
+  }
+  if (c.groups.size() > 1 && c.groups.back() == "all") {
+    const double x = plot.right - plot.group_width + 0.5;
+    const double dash[] = {4.0, 3.0};
+    cairo_set_dash(cr, dash, 2, 0.0);
+    cairo_move_to(cr, x, kPlotTop);
+    cairo_line_to(cr, x, kPlotBottom);
+    set_colour(cr, kGrey);
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0.0);
+  }
+}
+
+/// Each group's marks, one slot per series, and the group's name under them.
+void draw_groups(cairo_t* cr, const Writer& w, const Chart& c, const Axis& axis,
+                 const PlotArea& plot) {
+  const int gw = plot.group_width;
+  const double slots = kSlot * static_cast<double>(c.series.size());
+  for (std::size_t group = 0; group < c.groups.size(); ++group) {
+    const double gx = kLeft + static_cast<double>(group) * gw;
+    for (std::size_t series = 0; series < c.series.size(); ++series) {
+      const Range& range = c.values[group][series];
+      if (!std::isfinite(range.mid)) continue;
+      const double cx = std::round(gx + 0.5 * (gw - slots) + (series + 0.5) * kSlot);
+      draw_mark(cr, c, axis, range, cx, scorer_colour(series));
+    }
+    w.text(gx + 0.5 * gw, kPlotBottom + 8.0 + kTickSize,
+           w.fit(c.groups[group], kTickSize, gw - 6.0), kTickSize, false, 0.5);
+  }
+}
+
+/// The axes' lines and labels.
+void draw_axes(cairo_t* cr, const Writer& w, const Chart& c, const PlotArea& plot) {
+  cairo_set_line_width(cr, 1.0);
+  set_colour(cr, kBlack);
+  cairo_move_to(cr, kLeft - 0.5, kPlotTop);
+  cairo_line_to(cr, kLeft - 0.5, kPlotBottom + 0.5);
+  cairo_line_to(cr, plot.right, kPlotBottom + 0.5);
+  cairo_stroke(cr);
+  w.text(0.5 * (kLeft + plot.right), kHeight - kPad, "terrain kind", kTextSize, false, 0.5);
+  w.vertical(kPad + 0.5 * kTextSize, 0.5 * (kPlotTop + kPlotBottom), c.y_label, kTextSize);
+}
+
+/// The legend: one colour per scorer.
+void draw_legend(cairo_t* cr, const Writer& w, const Chart& c, const PlotArea& plot) {
+  const double lx = plot.right + kLegendGap;
+  w.text(lx, kPlotTop + kTextSize, "scorer", kTextSize, true);
+  for (std::size_t series = 0; series < c.series.size(); ++series) {
+    const double cy = kPlotTop + kTextSize + 8.0 + (series + 0.5) * kLegendRow;
+    const double sy = std::round(cy - 0.5 * kSwatch);
+    mark_rect(cr, lx, sy, lx + kSwatch, sy + kSwatch, scorer_colour(series));
+    w.text(lx + kSwatch + 8.0, cy + 0.35 * kTextSize,
+           w.fit(c.series[series], kTextSize, kLegendWidth - kSwatch - 8.0), kTextSize);
+  }
+}
+
+}  // namespace
+
 std::string chart_png(const Chart& c) {
   FOOTFALL_CHECK(c.values.size() == c.groups.size(), c.values.size(), c.groups.size());
   for (const auto& g : c.values) FOOTFALL_CHECK(g.size() == c.series.size(), g.size());
   const Size size = chart_size(c.groups.size(), c.series.size());
   const int gw = group_width(c.series.size());
-  const double plot_right = kLeft + static_cast<double>(c.groups.size()) * gw;
+  const PlotArea plot{kLeft + static_cast<double>(c.groups.size()) * gw, gw};
 
   Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, size.width, size.height));
   check(cairo_surface_status(surface.get()), "surface");
@@ -222,81 +318,16 @@ std::string chart_png(const Chart& c) {
     const Writer w(cr);
     cairo_set_source_rgb(cr, 1.0, 1.0, 1.0);
     cairo_paint(cr);
-
-    w.text(kPad, kPad + kTitleSize, w.fit(c.title, kTitleSize, size.width - 2 * kPad, true),
-           kTitleSize, true);
-    w.text(kPad, kPad + kTitleSize + 8.0 + kTextSize,
-           w.fit(c.subtitle, kTextSize, size.width - 2 * kPad), kTextSize, false, 0.0, kGrey);
-
+    draw_titles(w, c, size);
     bool any = false;
-    const Axis a = make_axis(c, any);
-    cairo_set_line_width(cr, 1.0);
-    for (const auto& [v, label] : a.ticks) {
-      const double y = std::round(a.pixel(v)) + 0.5;
-      cairo_move_to(cr, kLeft, y);
-      cairo_line_to(cr, plot_right, y);
-      set_colour(cr, kGrid);
-      cairo_stroke(cr);
-      cairo_move_to(cr, kLeft - 5.0, y);
-      cairo_line_to(cr, kLeft, y);
-      set_colour(cr, kBlack);
-      cairo_stroke(cr);
-      w.text(kLeft - 8.0, y + 0.35 * kTickSize, label, kTickSize, false, 1.0);
-    }
-    if (!a.log && a.lo < 0.0 && a.hi > 0.0) {  // the zero line
-      const double y = std::round(a.pixel(0.0)) + 0.5;
-      cairo_move_to(cr, kLeft, y);
-      cairo_line_to(cr, plot_right, y);
-      set_colour(cr, kGrey);
-      cairo_stroke(cr);
-    }
-    // "all" (the last group) is set apart from the kinds.
-    if (c.groups.size() > 1 && c.groups.back() == "all") {
-      const double x = plot_right - gw + 0.5;
-      const double dash[] = {4.0, 3.0};
-      cairo_set_dash(cr, dash, 2, 0.0);
-      cairo_move_to(cr, x, kPlotTop);
-      cairo_line_to(cr, x, kPlotBottom);
-      set_colour(cr, kGrey);
-      cairo_stroke(cr);
-      cairo_set_dash(cr, nullptr, 0, 0.0);
-    }
-
-    const double slots = kSlot * static_cast<double>(c.series.size());
-    for (std::size_t g = 0; g < c.groups.size(); ++g) {
-      const double gx = kLeft + static_cast<double>(g) * gw;
-      for (std::size_t k = 0; k < c.series.size(); ++k) {
-        const Range& r = c.values[g][k];
-        if (!std::isfinite(r.mid)) continue;
-        const double cx = std::round(gx + 0.5 * (gw - slots) + (k + 0.5) * kSlot);
-        draw_mark(cr, c, a, r, cx, scorer_colour(k));
-      }
-      w.text(gx + 0.5 * gw, kPlotBottom + 8.0 + kTickSize, w.fit(c.groups[g], kTickSize, gw - 6.0),
-             kTickSize, false, 0.5);
-    }
+    const Axis axis = make_axis(c, any);
+    draw_grid(cr, w, c, axis, plot);
+    draw_groups(cr, w, c, axis, plot);
     if (!any)
-      w.text(0.5 * (kLeft + plot_right), 0.5 * (kPlotTop + kPlotBottom), "no runs with a value",
+      w.text(0.5 * (kLeft + plot.right), 0.5 * (kPlotTop + kPlotBottom), "no runs with a value",
              kTextSize, false, 0.5, kGrey);
-
-    cairo_set_line_width(cr, 1.0);
-    set_colour(cr, kBlack);
-    cairo_move_to(cr, kLeft - 0.5, kPlotTop);
-    cairo_line_to(cr, kLeft - 0.5, kPlotBottom + 0.5);
-    cairo_line_to(cr, plot_right, kPlotBottom + 0.5);
-    cairo_stroke(cr);
-    w.text(0.5 * (kLeft + plot_right), kHeight - kPad, "terrain kind", kTextSize, false, 0.5);
-    w.vertical(kPad + 0.5 * kTextSize, 0.5 * (kPlotTop + kPlotBottom), c.y_label, kTextSize);
-
-    // The legend: one colour per scorer.
-    const double lx = plot_right + kLegendGap;
-    w.text(lx, kPlotTop + kTextSize, "scorer", kTextSize, true);
-    for (std::size_t k = 0; k < c.series.size(); ++k) {
-      const double cy = kPlotTop + kTextSize + 8.0 + (k + 0.5) * kLegendRow;
-      const double sy = std::round(cy - 0.5 * kSwatch);
-      mark_rect(cr, lx, sy, lx + kSwatch, sy + kSwatch, scorer_colour(k));
-      w.text(lx + kSwatch + 8.0, cy + 0.35 * kTextSize,
-             w.fit(c.series[k], kTextSize, kLegendWidth - kSwatch - 8.0), kTextSize);
-    }
+    draw_axes(cr, w, c, plot);
+    draw_legend(cr, w, c, plot);
     check(cairo_status(cr), "drawing");
   }
   std::string png;

@@ -92,19 +92,63 @@ bool is_plain_png_name(std::string_view name) {
          });
 }
 
+std::vector<std::string_view> lines_of(std::string_view text) {
+  std::vector<std::string_view> lines;
+  while (!text.empty()) {
+    const std::size_t nl = text.find('\n');
+    lines.push_back(text.substr(0, nl));
+    text = nl == std::string_view::npos ? std::string_view() : text.substr(nl + 1);
+  }
+  return lines;
+}
+
+/// "# heading" … "###### heading".
+void write_heading(std::ostringstream& o, std::string_view line) {
+  const std::size_t level = std::min<std::size_t>(6, line.find_first_not_of('#'));
+  o << "<h" << level << ">" << inline_html(trimmed(line.substr(level))) << "</h" << level << ">\n";
+}
+
+bool is_image_line(std::string_view line) {
+  return line.starts_with("![") && line.ends_with(')') && line.find("](") != std::string::npos;
+}
+
+/// "![alt](file.png)": the image, embedded.
+void write_image(std::ostringstream& o, std::string_view line,
+                 const std::function<std::string(const std::string& file)>& read_image) {
+  const std::size_t mid = line.find("](");
+  const std::string_view alt = line.substr(2, mid - 2);
+  const std::string file(line.substr(mid + 2, line.size() - mid - 3));
+  if (!is_plain_png_name(file))
+    throw Error("report.html: the summary links '" + file +
+                "', which is not a plain .png file name of the folder");
+  o << "<figure><img alt=\"" << io::markup_escaped(alt) << "\" src=\"data:image/png;base64,"
+    << base64(read_image(file)) << "\"><figcaption>" << io::markup_escaped(file)
+    << "</figcaption></figure>\n";
+}
+
+/// The table whose header is lines[i]; returns the index of its last line.
+std::size_t write_table(std::ostringstream& o, const std::vector<std::string_view>& lines,
+                        std::size_t i) {
+  o << "<table>\n<thead><tr>";
+  for (std::string_view cell : cells_of(trimmed(lines[i])))
+    o << "<th>" << inline_html(cell) << "</th>";
+  o << "</tr></thead>\n<tbody>\n";
+  for (; i + 1 < lines.size() && trimmed(lines[i + 1]).starts_with('|'); ++i) {
+    const std::string_view row = trimmed(lines[i + 1]);
+    if (is_separator_row(row)) continue;
+    o << "<tr>";
+    for (std::string_view cell : cells_of(row)) o << "<td>" << inline_html(cell) << "</td>";
+    o << "</tr>\n";
+  }
+  o << "</tbody>\n</table>\n";
+  return i;
+}
+
 }  // namespace
 
 std::string report_html(const std::string& suite_name, const std::string& summary_md,
                         const std::function<std::string(const std::string& file)>& read_image) {
-  std::vector<std::string_view> lines;
-  {
-    std::string_view rest = summary_md;
-    while (!rest.empty()) {
-      const std::size_t nl = rest.find('\n');
-      lines.push_back(rest.substr(0, nl));
-      rest = nl == std::string_view::npos ? std::string_view() : rest.substr(nl + 1);
-    }
-  }
+  const std::vector<std::string_view> lines = lines_of(summary_md);
   std::ostringstream o;
   o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
     << "<title>footfall suite " << io::markup_escaped(suite_name) << "</title>\n<style>" << kStyle
@@ -120,46 +164,19 @@ std::string report_html(const std::string& suite_name, const std::string& summar
   };
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const std::string_view line = trimmed(lines[i]);
-    if (line.empty()) {
-      flush();
+    const bool block =
+        line.empty() || line.starts_with('#') || is_image_line(line) || line.starts_with('|');
+    if (!block) {
+      paragraph.push_back(line);
       continue;
     }
-    if (line.starts_with('#')) {
-      flush();
-      const std::size_t level = std::min<std::size_t>(6, line.find_first_not_of('#'));
-      o << "<h" << level << ">" << inline_html(trimmed(line.substr(level))) << "</h" << level
-        << ">\n";
-      continue;
-    }
-    if (line.starts_with("![") && line.ends_with(')') && line.find("](") != std::string::npos) {
-      flush();
-      const std::size_t mid = line.find("](");
-      const std::string_view alt = line.substr(2, mid - 2);
-      const std::string file(line.substr(mid + 2, line.size() - mid - 3));
-      if (!is_plain_png_name(file))
-        throw Error("report.html: the summary links '" + file +
-                    "', which is not a plain .png file name of the folder");
-      o << "<figure><img alt=\"" << io::markup_escaped(alt) << "\" src=\"data:image/png;base64,"
-        << base64(read_image(file)) << "\"><figcaption>" << io::markup_escaped(file)
-        << "</figcaption></figure>\n";
-      continue;
-    }
-    if (line.starts_with('|')) {
-      flush();
-      o << "<table>\n<thead><tr>";
-      for (std::string_view c : cells_of(line)) o << "<th>" << inline_html(c) << "</th>";
-      o << "</tr></thead>\n<tbody>\n";
-      for (; i + 1 < lines.size() && trimmed(lines[i + 1]).starts_with('|'); ++i) {
-        const std::string_view row = trimmed(lines[i + 1]);
-        if (is_separator_row(row)) continue;
-        o << "<tr>";
-        for (std::string_view c : cells_of(row)) o << "<td>" << inline_html(c) << "</td>";
-        o << "</tr>\n";
-      }
-      o << "</tbody>\n</table>\n";
-      continue;
-    }
-    paragraph.push_back(line);
+    flush();
+    if (line.starts_with('#'))
+      write_heading(o, line);
+    else if (is_image_line(line))
+      write_image(o, line, read_image);
+    else if (line.starts_with('|'))
+      i = write_table(o, lines, i);
   }
   flush();
   o << "</body>\n</html>\n";
