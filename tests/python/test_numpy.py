@@ -1,15 +1,12 @@
 """From numpy to a plan: height arrays, the row order, the readers, keyword
 requests, body paths and timings as arrays, and a quiet library."""
 
-import os
-
 import numpy as np
 import pytest
 
 import footfall
 import footfall.plot
 
-DATA = os.environ.get("FOOTFALL_DATA_DIR", "data")
 CELL = 0.02
 
 
@@ -93,8 +90,8 @@ def test_row_zero_is_minimum_y_everywhere(tmp_path):
     np.testing.assert_allclose(read.heights, heights, atol=1e-6)
 
 
-def test_the_ihmc_reader_gives_the_grid_the_terrain_loader_uses():
-    path = os.path.join(DATA, "terrains", "ihmc", "stairs_2.json")
+def test_the_ihmc_reader_gives_the_grid_the_terrain_loader_uses(data_file):
+    path = data_file("terrains", "ihmc", "stairs_2.json")
     grid = footfall.read_ihmc_heightmap(path)
     assert grid.shape[0] > 10 and grid.shape[1] > 10
     assert np.isfinite(grid.heights).any()
@@ -132,10 +129,11 @@ def test_plan_requests_take_their_fields_by_keyword():
         footfall.PlanRequest(goals=(1.0, 0.0))
 
 
-def test_octree_files_load_and_save_without_a_word_on_stderr(tmp_path, capfd, monkeypatch):
+def test_octree_files_load_and_save_without_a_word_on_stderr(tmp_path, capfd, monkeypatch,
+                                                            data_file):
     monkeypatch.delenv("FOOTFALL_VERBOSE", raising=False)
     capfd.readouterr()
-    terrain = footfall.Terrain.load(os.path.join(DATA, "terrains", "scans", "geb079.bt"))
+    terrain = footfall.Terrain.load(data_file("terrains", "scans", "geb079.bt"))
     terrain.save(str(tmp_path / "copy.bt"))
     terrain.save(str(tmp_path / "copy.ot"))
     assert footfall.Terrain.load(str(tmp_path / "copy.ot")).info().leaf_count > 0

@@ -12,8 +12,6 @@ import pytest
 import footfall
 import footfall.plot
 
-CLI = os.environ.get("FOOTFALL_CLI", "footfall")
-DATA = os.environ.get("FOOTFALL_DATA_DIR", "data")
 
 
 @pytest.fixture(scope="module")
@@ -36,7 +34,7 @@ def test_model_types_have_values_and_reprs():
     assert len(phi) == 35 and names[3] == "e1"
 
 
-def test_terrain_and_foothold_arrays(tmp_path):
+def test_terrain_and_foothold_arrays(tmp_path, data_file):
     t = footfall.Terrain.generate("gaps", difficulty=0.3, seed=1)
     fmap = t.sample()
     assert fmap.shape == (100, 300)
@@ -48,7 +46,7 @@ def test_terrain_and_foothold_arrays(tmp_path):
     t.save(path)
     back = footfall.Terrain.load(path)
     assert back.info().leaf_count == t.info().leaf_count
-    ihmc = footfall.Terrain.load(os.path.join(DATA, "terrains", "ihmc", "ramp.json"))
+    ihmc = footfall.Terrain.load(data_file("terrains", "ihmc", "ramp.json"))
     assert ihmc.info().resolution == pytest.approx(0.03)
     assert "stairs_up" in footfall.terrain_kinds
 
@@ -126,12 +124,12 @@ def test_plan_result_arrays_and_statuses(flat):
     assert doc["status"] == "success"
 
 
-def test_python_plan_equals_the_cli_plan(flat, tmp_path):
+def test_python_plan_equals_the_cli_plan(flat, tmp_path, footfall_cli):
     path = str(tmp_path / "flat.bt")
     flat.save(path)
     out = tmp_path / "plan.json"
-    cli = subprocess.run([CLI, "plan", "--terrain", path, "--start", "1,0,0", "--goal", "4,1",
-                          "--scorer", "hand", "--seed", "5", "--out", str(out)],
+    cli = subprocess.run([footfall_cli, "plan", "--terrain", path, "--start", "1,0,0",
+                          "--goal", "4,1", "--scorer", "hand", "--seed", "5", "--out", str(out)],
                          capture_output=True, text=True, timeout=120)
     assert cli.returncode == 0, cli.stderr
     expected = json.loads(out.read_text())
@@ -206,8 +204,8 @@ def test_the_plan_picture_is_the_cli_one_and_its_colours_are_shared(flat, tmp_pa
     assert (reason == names.index("near_edge")).any()  # the map's border
 
 
-def test_the_bench_runner_matches_the_cli_and_plots(tmp_path):
-    smoke = os.path.join(DATA, "suites", "smoke.json")
+def test_the_bench_runner_matches_the_cli_and_plots(tmp_path, footfall_cli, data_file):
+    smoke = data_file("suites", "smoke.json")
     suite = footfall.Suite.load(smoke)
     assert suite.name == "smoke" and suite.run_count == 20
     assert suite.scorers == ["learned", "hand", "zero", "random"]
@@ -219,8 +217,8 @@ def test_the_bench_runner_matches_the_cli_and_plots(tmp_path):
     out = tmp_path / "py"
     result.write(str(out))
     cli = tmp_path / "cli"
-    subprocess.run([CLI, "bench", "--suite", smoke, "--out", str(cli), "--quiet"], check=True,
-                   capture_output=True)
+    subprocess.run([footfall_cli, "bench", "--suite", smoke, "--out", str(cli), "--quiet"],
+                   check=True, capture_output=True)
     def untimed(rows):  # timings aside; NaN (no difficulty, no margin) as None
         return [{k: (None if isinstance(v, float) and v != v else v) for k, v in r.items()
                  if not k.startswith("time_")} for r in rows]
@@ -278,8 +276,8 @@ def test_a_huge_generated_terrain_is_refused():
         footfall.Terrain.generate("flat", length=1000, width=1000)
 
 
-def test_robot_thresholds_and_the_search(flat):
-    ihmc = footfall.Terrain.load(os.path.join(DATA, "terrains", "ihmc", "stairs_2.json"))
+def test_robot_thresholds_and_the_search(flat, data_file):
+    ihmc = footfall.Terrain.load(data_file("terrains", "ihmc", "stairs_2.json"))
     small, medium = ihmc.sample(), ihmc.sample(robot="medium")
     # The robot's thresholds take effect: the medium robot's 3 cm foot keeps
     # 3 cm from edges where the small one keeps 2 cm.
