@@ -1,6 +1,6 @@
 // The suite's charts, drawn with cairo: the only file of footfall::bench that
-// includes it. Text sizes, font and padding follow the plan pictures
-// (planners/src/plan_drawing.cpp).
+// includes it. Text sizes, font and padding are the plan pictures'
+// (footfall/io/cairo_text.hpp).
 
 #include "charts.hpp"
 
