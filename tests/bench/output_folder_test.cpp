@@ -246,15 +246,19 @@ TEST(Resume, APartialFolderOfAnotherRunIsRefusedNamingTheMismatch) {
   write_partial_outputs(dir, info, part, {}, 1);
 
   const Suite other = parse_suite(tiny_suite("other"), "", "other");
-  expect_error([&] { read_resume_state(dir, SuiteInfo::of(other), {}); },
+  expect_error([&] { (void)read_resume_state(dir, SuiteInfo::of(other), {}); },
                {"out", "suite 'tiny', not 'other'"});
   const Suite edited = parse_suite(tiny_suite() + " ", "", "tiny");
-  expect_error([&] { read_resume_state(dir, SuiteInfo::of(edited), {}); },
+  expect_error([&] { (void)read_resume_state(dir, SuiteInfo::of(edited), {}); },
                {"another text of suite 'tiny'"});
-  expect_error([&] { read_resume_state(dir, info, {1, 2}); }, {"holds shard 1/1, not shard 1/2"});
+  expect_error(
+      [&] {
+        (void)read_resume_state(dir, info, {1, 2});
+      },
+      {"holds shard 1/1, not shard 1/2"});
   SuiteInfo changed = info;
   changed.inputs.emplace_back("weights file of scorer 'learned'", "0123456789abcdef");
-  expect_error([&] { read_resume_state(dir, changed, {}); },
+  expect_error([&] { (void)read_resume_state(dir, changed, {}); },
                {"another version of the weights file of scorer 'learned'"});
 
   // Rows that are not the suite's runs of their ids.

@@ -67,26 +67,31 @@ TEST(Suite, BadManifestsNameTheFieldAndTheProblem) {
   const std::string head = R"({"format": "footfall.suite", "version": 1, "name": "x", )";
   const std::string terrains =
       R"("terrains": [{"generate": {"kind": "flat", "difficulty": 0.3}, "pairs": [{"start": [0.5, 0, 0], "goal": [3, 0]}]}])";
-  expect_error([&] { parse_suite("{", "", "s.json"); }, {"s.json", "not valid JSON"});
-  expect_error([&] { parse_suite(R"({"format": "x"})", "", "s.json"); }, {"format"});
-  expect_error([&] { parse_suite(head + R"("scorers": [], )" + terrains + "}", "", "s"); },
+  expect_error([&] { (void)parse_suite("{", "", "s.json"); }, {"s.json", "not valid JSON"});
+  expect_error([&] { (void)parse_suite(R"({"format": "x"})", "", "s.json"); }, {"format"});
+  expect_error([&] { (void)parse_suite(head + R"("scorers": [], )" + terrains + "}", "", "s"); },
                {"scorers", "non-empty"});
-  expect_error([&] { parse_suite(head + R"("scorers": ["magic"], )" + terrains + "}", "", "s"); },
-               {"scorers[0].type", "magic"});
-  expect_error([&] { parse_suite(head + R"("scorers": ["learned"], )" + terrains + "}", "", "s"); },
-               {"scorers[0]", "needs 'weights'"});
   expect_error(
-      [&] { parse_suite(head + R"("scorers": ["hand", "hand"], )" + terrains + "}", "", "s"); },
+      [&] { (void)parse_suite(head + R"("scorers": ["magic"], )" + terrains + "}", "", "s"); },
+      {"scorers[0].type", "magic"});
+  expect_error(
+      [&] { (void)parse_suite(head + R"("scorers": ["learned"], )" + terrains + "}", "", "s"); },
+      {"scorers[0]", "needs 'weights'"});
+  expect_error(
+      [&] {
+        (void)parse_suite(head + R"("scorers": ["hand", "hand"], )" + terrains + "}", "", "s");
+      },
       {"scorers[1]", "used twice"});
   expect_error(
       [&] {
-        parse_suite(head + R"("scorers": ["hand"], "compare": ["hand", "zero"], )" + terrains + "}",
-                    "", "s");
+        (void)parse_suite(
+            head + R"("scorers": ["hand"], "compare": ["hand", "zero"], )" + terrains + "}", "",
+            "s");
       },
       {"compare"});
   expect_error(
       [&] {
-        parse_suite(
+        (void)parse_suite(
             head +
                 R"("scorers": ["hand"], "terrains": [{"generate": {"kind": "lava", "difficulty": 0.3}, "pairs": "given"}]})",
             "", "s");
@@ -94,7 +99,7 @@ TEST(Suite, BadManifestsNameTheFieldAndTheProblem) {
       {"terrains[0].generate", "lava"});
   expect_error(
       [&] {
-        parse_suite(
+        (void)parse_suite(
             head +
                 R"("scorers": ["hand"], "terrains": [{"generate": {"kind": "flat", "difficulty": 1.5}, "pairs": "given"}]})",
             "", "s");
@@ -102,7 +107,7 @@ TEST(Suite, BadManifestsNameTheFieldAndTheProblem) {
       {"difficulty", "[0"});
   expect_error(
       [&] {
-        parse_suite(
+        (void)parse_suite(
             head +
                 R"("scorers": ["hand"], "terrains": [{"generate": {"kind": "flat", "difficulty": 0.3}, "pairs": "given"}]})",
             "", "s");
@@ -110,7 +115,7 @@ TEST(Suite, BadManifestsNameTheFieldAndTheProblem) {
       {"terrains[0].pairs", "given"});
   expect_error(
       [&] {
-        parse_suite(
+        (void)parse_suite(
             head +
                 R"("scorers": ["hand"], "terrains": [{"generate": {"kind": "flat", "difficulty": 0.3}, "pairs": [{"start": [0.5, 0], "goal": [3, 0]}]}]})",
             "", "s");
@@ -118,7 +123,7 @@ TEST(Suite, BadManifestsNameTheFieldAndTheProblem) {
       {"pairs[0].start", "3 numbers"});
   expect_error(
       [&] {
-        parse_suite(
+        (void)parse_suite(
             head +
                 R"("scorers": ["hand"], "terrains": [{"generate": {"kind": "flat", "difficulty": 0.3}, "pairs": {"random": 0, "start_box": [0,0,1,1], "goal_box": [0,0,1,1]}}]})",
             "", "s");
@@ -126,7 +131,7 @@ TEST(Suite, BadManifestsNameTheFieldAndTheProblem) {
       {"pairs.random", "integer in [1"});
   expect_error(
       [&] {
-        parse_suite(
+        (void)parse_suite(
             head +
                 R"("scorers": ["hand"], "terrains": [{"manifest": "nowhere.json", "names": ["a"], "pairs": "given"}]})",
             "/tmp", "s");
@@ -134,43 +139,46 @@ TEST(Suite, BadManifestsNameTheFieldAndTheProblem) {
       {"terrain manifest", "nowhere.json", "no such file"});
   expect_error(
       [&] {
-        parse_suite(
+        (void)parse_suite(
             head +
                 R"("scorers": ["hand"], "terrains": [{"manifest": "../terrains/manifest.json", "names": ["atlantis"], "pairs": "given"}]})",
             kSuites, "s");
       },
       {"terrains[0].names", "atlantis"});
-  expect_error([&] { parse_suite(head + R"("scorers": ["ha,nd"], )" + terrains + "}", "", "s"); },
-               {"scorers[0].name", "letters, digits"});
+  expect_error(
+      [&] { (void)parse_suite(head + R"("scorers": ["ha,nd"], )" + terrains + "}", "", "s"); },
+      {"scorers[0].name", "letters, digits"});
   expect_error(
       [&] {
-        parse_suite(head + R"("scorers": ["hand"], "com_rules": ["wobble"], )" + terrains + "}", "",
-                    "s");
+        (void)parse_suite(
+            head + R"("scorers": ["hand"], "com_rules": ["wobble"], )" + terrains + "}", "", "s");
       },
       {"com_rules[0]", "wobble"});
   expect_error(
       [&] {
-        parse_suite(head + R"("scorers": ["hand"], "budget": {"max_steps": -1}, )" + terrains + "}",
-                    "", "s");
+        (void)parse_suite(
+            head + R"("scorers": ["hand"], "budget": {"max_steps": -1}, )" + terrains + "}", "",
+            "s");
       },
       {"budget.max_steps"});
   expect_error(
       [&] {
-        parse_suite(head + R"("scorers": ["hand"], "lookahead_steps": 9, )" + terrains + "}", "",
-                    "s");
+        (void)parse_suite(head + R"("scorers": ["hand"], "lookahead_steps": 9, )" + terrains + "}",
+                          "", "s");
       },
       {"lookahead_steps"});
   expect_error(
       [&] {
-        parse_suite(
+        (void)parse_suite(
             head + R"("scorers": ["hand"], "body_path_planner": "astar", )" + terrains + "}", "",
             "s");
       },
       {"body_path_planner", "astar"});
   const std::string small_map =
       R"("terrains": [{"generate": {"kind": "flat", "difficulty": 0.3, "length": 0.1}, "pairs": [{"start": [0.5, 0, 0], "goal": [3, 0]}]}])";
-  expect_error([&] { parse_suite(head + R"("scorers": ["hand"], )" + small_map + "}", "", "s"); },
-               {"terrains[0].generate.length"});
+  expect_error(
+      [&] { (void)parse_suite(head + R"("scorers": ["hand"], )" + small_map + "}", "", "s"); },
+      {"terrains[0].generate.length"});
 }
 
 /// A suite of one `generate` entry with the given fields, for the hand scorer.
@@ -217,41 +225,46 @@ TEST(Suite, GeneratorSizesComeInMetresOrFromTheRobot) {
 TEST(Suite, BadGeneratorSizesAndFeasibilityNameTheField) {
   expect_error(
       [] {
-        parse_suite(one_generated(R"("kind": "risers", "difficulty": 1, "step_height": 2)"), "",
-                    "s");
+        (void)parse_suite(one_generated(R"("kind": "risers", "difficulty": 1, "step_height": 2)"),
+                          "", "s");
       },
       {"terrains[0].generate.step_height", "[0"});
   expect_error(
       [] {
-        parse_suite(one_generated(R"("kind": "risers", "difficulty": 1, "step_height": 0.1,
+        (void)parse_suite(one_generated(R"("kind": "risers", "difficulty": 1, "step_height": 0.1,
                                      "step_height_x_max_step": 1)"),
-                    "", "s");
+                          "", "s");
       },
       {"terrains[0].generate.step_height_x_max_step", "not both"});
   expect_error(
       [] {
-        parse_suite(one_generated(R"("kind": "slope", "difficulty": 1, "gap": 0.1)"), "", "s");
+        (void)parse_suite(one_generated(R"("kind": "slope", "difficulty": 1, "gap": 0.1)"), "",
+                          "s");
       },
       {"terrains[0].generate", "gap_m", "does not apply", "slope"});
   expect_error(
       [] {
-        parse_suite(one_generated(R"("kind": "flat", "difficulty": 1, "lenght": 40)"), "", "s");
+        (void)parse_suite(one_generated(R"("kind": "flat", "difficulty": 1, "lenght": 40)"), "",
+                          "s");
       },
       {"s: unknown key \"lenght\" in terrains[0].generate", "did you mean \"length\""});
   expect_error(
-      [] { parse_suite(one_generated(R"("kind": "flat", "difficulty": 1, "scale": 0)"), "", "s"); },
+      [] {
+        (void)parse_suite(one_generated(R"("kind": "flat", "difficulty": 1, "scale": 0)"), "", "s");
+      },
       {"terrains[0].generate.scale"});
   expect_error(
       [] {
-        parse_suite(one_generated(R"("kind": "flat", "difficulty": 1)", R"("feasible": "no", )"),
-                    "", "s");
+        (void)parse_suite(
+            one_generated(R"("kind": "flat", "difficulty": 1)", R"("feasible": "no", )"), "", "s");
       },
       {"terrains[0].feasible", "true or false"});
   expect_error(
       [] {
-        parse_suite(one_generated(R"("kind": "wall", "difficulty": 1, "step_height_x_max_step": 2)",
-                                  R"("robot": "huge", )"),
-                    "", "s");
+        (void)parse_suite(
+            one_generated(R"("kind": "wall", "difficulty": 1, "step_height_x_max_step": 2)",
+                          R"("robot": "huge", )"),
+            "", "s");
       },
       {"terrains[0].robot", "huge"});
 }
@@ -397,7 +410,7 @@ TEST(Suite, ShardsParseAndPartitionTheRuns) {
   EXPECT_TRUE(s.contains(4));
   EXPECT_FALSE(s.contains(0));
   for (const char* bad : {"", "3", "0/2", "3/2", "1/0", "a/b", "1/2x", "-1/2"})
-    expect_error([&] { parse_shard(bad); }, {"shard", bad});
+    expect_error([&] { (void)parse_shard(bad); }, {"shard", bad});
 }
 
 TEST(Stats, WilsonIntervalsAndExactBinomialTests) {
@@ -490,18 +503,19 @@ TEST(Bench, RunsCsvRoundTripsAndMalformedFilesAreRefused) {
     expected += c;
   }
   EXPECT_EQ(header, expected);
-  expect_error([&] { parse_runs_csv("", "r.csv"); }, {"r.csv", "empty"});
-  expect_error([&] { parse_runs_csv("a,b\n", "r.csv"); }, {"r.csv", "line 1", "header"});
-  expect_error([&] { parse_runs_csv(header + "\n1,2,3\n", "r.csv"); }, {"line 2", "3 fields"});
+  expect_error([&] { (void)parse_runs_csv("", "r.csv"); }, {"r.csv", "empty"});
+  expect_error([&] { (void)parse_runs_csv("a,b\n", "r.csv"); }, {"r.csv", "line 1", "header"});
+  expect_error([&] { (void)parse_runs_csv(header + "\n1,2,3\n", "r.csv"); },
+               {"line 2", "3 fields"});
   std::string row = csv.substr(csv.find('\n') + 1);
   row = row.substr(0, row.find('\n'));
   const std::string bad_status =
       header + "\n" + row.replace(row.find(",success,"), 9, ",flying,") + "\n";
-  expect_error([&] { parse_runs_csv(bad_status, "r.csv"); }, {"plan status", "flying"});
+  expect_error([&] { (void)parse_runs_csv(bad_status, "r.csv"); }, {"plan status", "flying"});
   std::string bad_feasible = csv.substr(csv.find('\n') + 1);
   bad_feasible =
       header + "\n" + bad_feasible.replace(bad_feasible.find(",small,1,"), 9, ",small,x,");
-  expect_error([&] { parse_runs_csv(bad_feasible, "r.csv"); }, {"line 2", "feasible"});
+  expect_error([&] { (void)parse_runs_csv(bad_feasible, "r.csv"); }, {"line 2", "feasible"});
 }
 
 TEST(Bench, RunsOnInfeasibleTerrainAreCountedAsRefused) {

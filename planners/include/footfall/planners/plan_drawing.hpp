@@ -22,17 +22,17 @@ enum class PictureFormat : std::uint8_t {
   kPng,  ///< "png": 8-bit RGB, the same bytes for the same inputs
   kSvg,  ///< "svg": vector, text drawn as outlines; <title> and <desc> hold the words
 };
-std::string_view to_string(PictureFormat format);
+[[nodiscard]] std::string_view to_string(PictureFormat format);
 /// The format a file name asks for by its extension (.png or .svg, any case).
 /// @throws Error naming the path when the extension is neither.
-PictureFormat picture_format_from_path(std::string_view path);
+[[nodiscard]] PictureFormat picture_format_from_path(std::string_view path);
 
 /// The colours of a plan picture, each defined once here; footfall.plot
 /// (matplotlib) reads the same values through the Python module.
-io::Rgb leg_colour(Leg leg);
+[[nodiscard]] io::Rgb leg_colour(Leg leg);
 /// The tint of a cell a foot may not stand on, one per reason; kValid has
 /// none (its cells show their height) and gives black.
-io::Rgb foothold_reason_colour(FootholdReason reason);
+[[nodiscard]] io::Rgb foothold_reason_colour(FootholdReason reason);
 /// Every colour of the picture that is not a leg's or a reason's.
 struct PictureColours {
   io::Rgb body_path{255, 255, 255};

@@ -41,14 +41,14 @@ enum class TerrainKind : std::uint8_t {
   kWall,            ///< "wall": one riser across the whole width
   kWideGap,         ///< "wide_gap": one gap across the whole width
 };
-std::string_view to_string(TerrainKind kind);
+[[nodiscard]] std::string_view to_string(TerrainKind kind);
 /// @throws Error naming the unknown kind and the known ones.
-TerrainKind terrain_kind_from_string(std::string_view name);
+[[nodiscard]] TerrainKind terrain_kind_from_string(std::string_view name);
 /// Every kind's name.
-std::span<const std::string_view> terrain_kind_names();
+[[nodiscard]] std::span<const std::string_view> terrain_kind_names();
 /// The nine curriculum kinds (flat … pyramid): what a suite's `"kinds": "all"`,
 /// navigation training and the terrain walks cover. The hard kinds are named.
-std::span<const std::string_view> curriculum_kind_names();
+[[nodiscard]] std::span<const std::string_view> curriculum_kind_names();
 
 /// What to generate.
 struct GeneratorOptions {
@@ -85,15 +85,16 @@ struct KindParameters {
   int layers{0};              ///< cinder blocks: most layers stacked
   double corridor_m{0.0};     ///< corridor: free width
 };
-KindParameters kind_parameters(TerrainKind kind, double difficulty, double scale = 1.0);
+[[nodiscard]] KindParameters kind_parameters(TerrainKind kind, double difficulty,
+                                             double scale = 1.0);
 /// The same with the options' overrides (step_height_m, gap_m, corridor_width_m) applied.
-KindParameters kind_parameters(const GeneratorOptions& options);
+[[nodiscard]] KindParameters kind_parameters(const GeneratorOptions& options);
 
 /// Height of the corridor's walls [m], whatever the scale: above any preset's step.
 inline constexpr double kCorridorWallHeight_m = 1.0;
 
 /// The terrain's heights (NaN where there is no support); origin (0, −width/2).
 /// @throws Error for invalid options.
-HeightGrid generate_heights(const GeneratorOptions& options);
+[[nodiscard]] HeightGrid generate_heights(const GeneratorOptions& options);
 
 }  // namespace footfall::terrain

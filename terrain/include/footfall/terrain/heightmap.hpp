@@ -27,15 +27,15 @@ struct HeightmapImport {
 /// Reads a binary PGM (P5; maxval < 256 is 8-bit, else 16-bit big-endian).
 /// @throws Error naming the file: missing, not P5, bad or absurd dimensions,
 /// too few pixels, a bad cell size or scale.
-HeightGrid read_pgm_heightmap(const std::string& path, const HeightmapImport& import);
+[[nodiscard]] HeightGrid read_pgm_heightmap(const std::string& path, const HeightmapImport& import);
 
 /// Reads a CSV grid of heights in metres (z_scale_m is not used); an empty
 /// field is a cell with no support. @throws Error naming the file and the row
 /// for ragged rows, text, NaN or infinity, or a bad cell size.
-HeightGrid read_csv_heightmap(const std::string& path, const HeightmapImport& import);
+[[nodiscard]] HeightGrid read_csv_heightmap(const std::string& path, const HeightmapImport& import);
 
 /// PGM or CSV by the extension (.pgm / .csv).
-HeightGrid read_heightmap(const std::string& path, const HeightmapImport& import);
+[[nodiscard]] HeightGrid read_heightmap(const std::string& path, const HeightmapImport& import);
 
 /// Writes a 16-bit PGM: grey = (h − min) / (max − min) × 65535 over the
 /// supported range, 0 where there is no support; returns that (min, max) so
@@ -53,6 +53,6 @@ inline constexpr std::size_t kMaxIhmcCells = std::size_t{1} << 26;
 /// cells read as the estimated ground height.
 /// @throws Error naming the file for bad JSON or fields, keys off the grid,
 /// or a grid over kMaxIhmcCells.
-HeightGrid read_ihmc_heightmap(const std::string& path);
+[[nodiscard]] HeightGrid read_ihmc_heightmap(const std::string& path);
 
 }  // namespace footfall::terrain

@@ -21,9 +21,9 @@ struct OctreeInfo {
 /// Reads a binary (.bt) or full (.ot) OctoMap file and summarises it.
 /// @throws Error naming the file when it is missing, empty, not an octree,
 /// not an occupancy octree, truncated or otherwise unreadable.
-OctreeInfo read_octree_info(const std::string& path);
+[[nodiscard]] OctreeInfo read_octree_info(const std::string& path);
 
 /// The OctoMap version footfall::terrain was built against.
-std::string octomap_version();
+[[nodiscard]] std::string octomap_version();
 
 }  // namespace footfall::terrain

@@ -73,27 +73,28 @@ class Terrain {
   /// Voxelises a height grid: one column per cell at the grid's cell size,
   /// nothing where a height is NaN. @throws Error for an invalid grid or one
   /// over options.max_bytes.
-  static Terrain from_heights(const HeightGrid& heights, const BuildOptions& options = {});
+  [[nodiscard]] static Terrain from_heights(const HeightGrid& heights,
+                                            const BuildOptions& options = {});
   /// Several surfaces in one octree (a floor and a table over it): each grid
   /// voxelised as from_heights does. @throws Error when the grids' cell sizes
   /// differ, or as from_heights.
-  static Terrain from_layers(const std::vector<HeightGrid>& layers,
-                             const BuildOptions& options = {});
+  [[nodiscard]] static Terrain from_layers(const std::vector<HeightGrid>& layers,
+                                           const BuildOptions& options = {});
 
   /// Writes .bt (occupancy) or .ot (full) by the extension, through a
   /// temporary file and a rename. @throws Error naming the path.
   void save(const std::string& path) const;
 
   /// Resolution, leaf counts and bounds.
-  OctreeInfo info() const;
-  double resolution_m() const;
+  [[nodiscard]] OctreeInfo info() const;
+  [[nodiscard]] double resolution_m() const;
 
   /// The top walkable surface of each column (NaN where there is none), on
   /// a grid aligned with the octree's voxels. @throws Error for bad options
   /// or a grid over the memory limit.
-  HeightGrid heights(const SampleOptions& options = {}) const;
+  [[nodiscard]] HeightGrid heights(const SampleOptions& options = {}) const;
   /// heights() turned into footholds.
-  FootholdMap sample(const SampleOptions& options = {}) const;
+  [[nodiscard]] FootholdMap sample(const SampleOptions& options = {}) const;
 
  private:
   struct Impl;

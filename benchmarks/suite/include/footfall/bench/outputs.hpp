@@ -45,34 +45,36 @@ struct SuiteInfo {
   /// A resumed run must find the same.
   std::vector<std::pair<std::string, std::string>> inputs;
   /// @throws Error naming a weights or terrain file that cannot be read.
-  static SuiteInfo of(const Suite& suite);
+  [[nodiscard]] static SuiteInfo of(const Suite& suite);
 };
 
 /// The runs.csv header: the column names in order.
-std::span<const std::string_view> csv_columns();
+[[nodiscard]] std::span<const std::string_view> csv_columns();
 /// The columns that hold timings (they differ between otherwise equal runs).
-std::span<const std::string_view> timing_columns();
-std::string runs_csv(const std::vector<RunRow>& rows);
+[[nodiscard]] std::span<const std::string_view> timing_columns();
+[[nodiscard]] std::string runs_csv(const std::vector<RunRow>& rows);
 /// @throws Error naming `what`, the line and the column for a malformed file.
-std::vector<RunRow> parse_runs_csv(const std::string& text, const std::string& what);
+[[nodiscard]] std::vector<RunRow> parse_runs_csv(const std::string& text, const std::string& what);
 
 /// The Markdown summary (pictures linked by file name).
-std::string summary_markdown(const SuiteInfo& suite, const std::vector<RunRow>& rows,
-                             const std::vector<std::string>& picture_files, double seconds,
-                             int threads);
+[[nodiscard]] std::string summary_markdown(const SuiteInfo& suite, const std::vector<RunRow>& rows,
+                                           const std::vector<std::string>& picture_files,
+                                           double seconds, int threads);
 /// The success table alone (what the CLI prints).
-std::string success_table(const SuiteInfo& suite, const std::vector<RunRow>& rows);
+[[nodiscard]] std::string success_table(const SuiteInfo& suite, const std::vector<RunRow>& rows);
 /// The runs in OMPL's benchmark log format (readable by ompl_benchmark_statistics).
-std::string ompl_log(const SuiteInfo& suite, const std::vector<RunRow>& rows, double seconds);
+[[nodiscard]] std::string ompl_log(const SuiteInfo& suite, const std::vector<RunRow>& rows,
+                                   double seconds);
 /// Success rate per kind × scorer with its 95 % interval, as a bar chart (PNG).
-std::string success_plot_png(const SuiteInfo& suite, const std::vector<RunRow>& rows);
+[[nodiscard]] std::string success_plot_png(const SuiteInfo& suite, const std::vector<RunRow>& rows);
 /// The min margin of every run with at least one step, per kind × scorer: a
 /// box plot (quartiles, median, smallest to largest) [mm].
-std::string margin_plot_png(const SuiteInfo& suite, const std::vector<RunRow>& rows);
+[[nodiscard]] std::string margin_plot_png(const SuiteInfo& suite, const std::vector<RunRow>& rows);
 /// The planning time of every run, per kind × scorer: a box plot on a log axis [ms].
-std::string time_plot_png(const SuiteInfo& suite, const std::vector<RunRow>& rows);
+[[nodiscard]] std::string time_plot_png(const SuiteInfo& suite, const std::vector<RunRow>& rows);
 /// Steps per metre of body path of the successful runs, per kind × scorer: a box plot.
-std::string steps_per_metre_plot_png(const SuiteInfo& suite, const std::vector<RunRow>& rows);
+[[nodiscard]] std::string steps_per_metre_plot_png(const SuiteInfo& suite,
+                                                   const std::vector<RunRow>& rows);
 
 /// Checks, before any run, that `dir` can be a bench output folder: not a
 /// file, not `/` or a system folder (/bin, /boot, /dev, /etc, /lib*, /proc,
@@ -83,14 +85,14 @@ std::string steps_per_metre_plot_png(const SuiteInfo& suite, const std::vector<R
 void check_output_folder(const std::string& dir, std::string_view what);
 
 /// Whether `dir` holds a bench.json of format "footfall.bench".
-bool is_output_folder(const std::string& dir);
+[[nodiscard]] bool is_output_folder(const std::string& dir);
 
 /// Whether a file in an output folder is one footfall writes there (runs.csv,
 /// runs.partial.csv, summary.md, report.html, ompl.log, bench.json,
 /// success.png, margin.png, time_per_plan.png, steps_per_metre.png,
 /// plan_*.png, and their temporary names): the rest is the
 /// user's, and is kept when the folder is replaced.
-bool is_output_file(std::string_view name);
+[[nodiscard]] bool is_output_file(std::string_view name);
 
 /// Writes a whole folder at once. `fill` writes every file into a fresh
 /// temporary sibling folder (`<dir>.tmp-XXXXXX`, same parent); that folder
@@ -110,7 +112,7 @@ void write_folder_atomic(const std::string& dir,
 /// Whether `name` (read from a shard's bench.json) is a plain file name of a
 /// suite's own picture: `plan_*.png` of letters, digits, '_', '-' and '.',
 /// never a path (no '/', no "..").
-bool is_picture_name(std::string_view name);
+[[nodiscard]] bool is_picture_name(std::string_view name);
 
 /// Writes every output of a (possibly sharded) run into `dir`, creating it
 /// or replacing it as a whole (write_folder_atomic).
@@ -143,7 +145,8 @@ struct ResumeState {
 /// or an input's content (SuiteInfo::inputs, by name), another shard or run
 /// count, a runs.partial.csv that is malformed or disagrees with bench.json,
 /// or a folder that is not footfall's.
-ResumeState read_resume_state(const std::string& dir, const SuiteInfo& suite, const Shard& shard);
+[[nodiscard]] ResumeState read_resume_state(const std::string& dir, const SuiteInfo& suite,
+                                            const Shard& shard);
 
 /// Combines shard folders into `out_dir`: checks they come from one suite,
 /// that the shards are 1 … N once each, and that every run is there once,

@@ -78,7 +78,7 @@ struct Suite {
 
   /// Runs in the full expansion: pairs × COM rules × seeds × scorers, summed
   /// over terrains (saturating at SIZE_MAX, never wrapping).
-  std::size_t run_count() const;
+  [[nodiscard]] std::size_t run_count() const;
 };
 
 /// The most runs a suite may expand to (1 M: a run takes milliseconds to
@@ -94,7 +94,8 @@ void check_run_count(const Suite& s);
 /// @throws Error naming the file and the field that is wrong.
 [[nodiscard]] Suite load_suite(const std::string& path);
 /// The same from text; `base_dir` resolves relative paths, `what` names it in errors.
-Suite parse_suite(const std::string& text, const std::string& base_dir, const std::string& what);
+[[nodiscard]] Suite parse_suite(const std::string& text, const std::string& base_dir,
+                                const std::string& what);
 
 /// One run's identity and outcome: a row of runs.csv.
 struct RunRow {
@@ -126,12 +127,12 @@ struct RunRow {
 struct Shard {
   int index{1};  ///< 1 … count
   int count{1};
-  bool contains(std::size_t run_id) const {
+  [[nodiscard]] bool contains(std::size_t run_id) const {
     return static_cast<int>(run_id % static_cast<std::size_t>(count)) == index - 1;
   }
 };
 /// "K/N" with 1 ≤ K ≤ N. @throws Error naming the text.
-Shard parse_shard(const std::string& text);
+[[nodiscard]] Shard parse_shard(const std::string& text);
 
 /// A plan drawn over its terrain (one per terrain kind and compared scorer).
 struct Picture {
@@ -175,7 +176,7 @@ struct BenchResult {
 /// @throws Error for a terrain or weights file that cannot be read, or a
 /// row of `options.done` that is not the suite's run of its id (naming the
 /// run and the field).
-BenchResult run_suite(const Suite& suite, const BenchOptions& options = {});
+[[nodiscard]] BenchResult run_suite(const Suite& suite, const BenchOptions& options = {});
 
 /// Checks rows of an interrupted run before resuming it: each is a run of
 /// `shard`, once, with the identity (terrain, kind, robot, pair, start and
@@ -186,6 +187,6 @@ void check_done_rows(const Suite& suite, const Shard& shard, const std::vector<R
 /// Which run each picture shows: for every kind, the first pair of the
 /// hardest terrain of that kind, with each compared scorer (every scorer
 /// when the suite compares none), first COM rule and seed.
-std::vector<std::size_t> pictured_runs(const Suite& suite);
+[[nodiscard]] std::vector<std::size_t> pictured_runs(const Suite& suite);
 
 }  // namespace footfall::bench
