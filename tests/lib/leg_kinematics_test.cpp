@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 namespace footfall {
@@ -117,6 +118,52 @@ TEST(LegReach, RejectsWhatIkRejects) {
   EXPECT_FALSE(reach.reachable({std::nan(""), 0.0, -0.2}));
   EXPECT_TRUE(reach.reachable({0.0, 0.0, -0.22}));
   EXPECT_TRUE(reach.reachable({0.1, 0.03, -0.2}));
+}
+
+// solvable() must be leg_inverse's answer exactly, everywhere: at random
+// points and at points a hair either side of every joint limit, where the
+// trig-free tests hand over to leg_inverse.
+TEST(LegReach, SolvableIsExactlyInverseKinematics) {
+  for (const RobotModel& robot : {robot_preset("small"), robot_preset("medium")}) {
+    const LegReach reach(robot);
+    Rng rng(7);
+    const double L = robot.leg_length_m();
+    int feasible = 0;
+    for (int i = 0; i < 200000; ++i) {
+      const Eigen::Vector3d p{(rng.uniform01() * 2 - 1) * L, (rng.uniform01() * 2 - 1) * L,
+                              (rng.uniform01() * 2 - 1) * L};
+      const bool ik = leg_inverse(robot, p).has_value();
+      feasible += ik ? 1 : 0;
+      ASSERT_EQ(reach.solvable(p), ik) << robot.name << " " << p.transpose();
+    }
+    EXPECT_GT(feasible, 10000) << robot.name;
+    // Feet whose angles sit on, just inside and just outside each limit
+    // (the other two joints mid-range), at offsets around the 1e-9 rad
+    // tolerance and the 1e-10 rad band.
+    const JointLimits& l = robot.limits;
+    const std::array<std::array<double, 2>, 3> limits{{{l.abduction_min_rad, l.abduction_max_rad},
+                                                       {l.flexion_min_rad, l.flexion_max_rad},
+                                                       {l.knee_min_rad, l.knee_max_rad}}};
+    const std::array<double, 13> offsets{0.0,  1e-12, -1e-12, 1e-10,   -1e-10, 9e-10, -9e-10,
+                                         1e-9, -1e-9, 1.1e-9, -1.1e-9, 1e-6,   -1e-6};
+    int near_accepted = 0, near_rejected = 0;
+    for (int j = 0; j < 3; ++j) {
+      for (int side = 0; side < 2; ++side) {
+        for (double off : offsets) {
+          JointAngles q;
+          for (int k = 0; k < 3; ++k) q[k] = 0.5 * (limits[k][0] + limits[k][1]);
+          q[j] = limits[j][side] + off;
+          const Eigen::Vector3d p = leg_forward(robot, q);
+          const bool ik = leg_inverse(robot, p).has_value();
+          (ik ? near_accepted : near_rejected) += 1;
+          EXPECT_EQ(reach.solvable(p), ik)
+              << robot.name << " joint " << j << " side " << side << " offset " << off;
+        }
+      }
+    }
+    EXPECT_GT(near_accepted, 0);
+    EXPECT_GT(near_rejected, 0);
+  }
 }
 
 }  // namespace

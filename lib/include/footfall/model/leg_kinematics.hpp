@@ -38,8 +38,26 @@ class LegReach {
  public:
   explicit LegReach(const RobotModel& robot);
   bool reachable(const Eigen::Vector3d& p_HF) const;
+  /// Exactly `leg_inverse(robot, p_HF).has_value()`, without trigonometry
+  /// except within 1e-10 rad of a limit (there, and for joint limits whose
+  /// bounds it cannot test, it asks leg_inverse): for a step that needs to
+  /// know that the legs reach but not their angles.
+  bool solvable(const Eigen::Vector3d& p_HF) const;
 
  private:
+  /// One side of a limit, in the test's own terms, with a band either side.
+  struct Band {
+    double in;   ///< beyond this (toward the inside): surely within the limit
+    double out;  ///< beyond this (toward the outside): surely not
+  };
+  bool exact_fast_{false};    ///< solvable's trig-free tests apply to these limits
+  Band abd_lo_{}, abd_hi_{};  ///< tan of the abduction limits ± the band
+  bool knee_lo_free_{false}, knee_hi_free_{false};  ///< the bound can never bind
+  Band knee_lo_{}, knee_hi_{};  ///< cos of the knee's bounds on acos(c) ± the band
+  /// (cos, sin) of the flexion limits moved inward (in) and outward (out) by the band.
+  Eigen::Vector2d flex_lo_in_, flex_hi_in_, flex_lo_out_, flex_hi_out_;
+  bool flex_in_ge_pi_{false}, flex_out_ge_pi_{false};
+
   double l1_, l2_, reach2_;
   bool fast_abduction_;  ///< both abduction limits inside (−π/2, π/2)
   double tan_abd_min_, tan_abd_max_;
