@@ -59,6 +59,13 @@ StepModel step_model_for(const PlanRequest& q, const std::vector<Eigen::Vector2d
   config.goal_tolerance_m = 0.0;
   config.keep_feet_on_their_side = true;  // the planner turns
   config.reward = q.reward;
+  // Only a learned value can read joint angles (seed35 features); the other
+  // scorers leave the step the angles' trigonometry (null: hand-tuned).
+  const Scorer* scorer = q.scorer.get();
+  config.joint_angles = scorer != nullptr &&
+                        dynamic_cast<const HandTunedScorer*>(scorer) == nullptr &&
+                        dynamic_cast<const ZeroScorer*>(scorer) == nullptr &&
+                        dynamic_cast<const RandomScorer*>(scorer) == nullptr;
   return StepModel(config, ReferencePath(path));
 }
 

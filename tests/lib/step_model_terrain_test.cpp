@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <string>
 
 #include "footfall/learning/feature_scaling.hpp"
 #include "footfall/learning/features.hpp"
@@ -255,6 +256,76 @@ TEST(StepModelTerrain, Terrain39HasTheGroundUnderTheFeet) {
   const FeatureScaling sc = make_scaling(Scaling::kScaled, FeatureSet::kTerrain39, RobotModel{});
   EXPECT_EQ(sc.centre[23], 0.0);
   EXPECT_EQ(sc.scale[23], 1.0);
+}
+
+/// Every field of two transitions but the joint angles, bit for bit.
+void expect_same_but_joint_angles(const Transition& a, const Transition& b, const std::string& at) {
+  ASSERT_EQ(a.outcome, b.outcome) << at;
+  EXPECT_EQ(a.masked_by, b.masked_by) << at;
+  if (a.outcome == StepOutcome::kInfeasible) return;
+  EXPECT_EQ(a.reward, b.reward) << at;
+  EXPECT_EQ(a.com_fell_back, b.com_fell_back) << at;
+  const State& x = a.next;
+  const State& y = b.next;
+  for (Leg leg : kLegs) {
+    EXPECT_EQ(x.stance.foot(leg), y.stance.foot(leg)) << at;
+    EXPECT_EQ(y.q[index(leg)], Eigen::Vector3d::Zero()) << at;
+    EXPECT_EQ(x.ground[index(leg)].edge_distance_m, y.ground[index(leg)].edge_distance_m) << at;
+  }
+  EXPECT_EQ(x.stance.next_leg, y.stance.next_leg) << at;
+  EXPECT_EQ(x.stance.body.p_WB, y.stance.body.p_WB) << at;
+  EXPECT_EQ(x.stance.body.roll_rad, y.stance.body.roll_rad) << at;
+  EXPECT_EQ(x.stance.body.pitch_rad, y.stance.body.pitch_rad) << at;
+  EXPECT_EQ(x.stance.body.yaw_rad, y.stance.body.yaw_rad) << at;
+  EXPECT_EQ(x.R_WB, y.R_WB) << at;
+  EXPECT_EQ(x.support.margin_m, y.support.margin_m) << at;
+  EXPECT_EQ(x.support.area_m2, y.support.area_m2) << at;
+  EXPECT_EQ(x.path.arclength_m, y.path.arclength_m) << at;
+  EXPECT_EQ(x.yaw_error_rad, y.yaw_error_rad) << at;
+  EXPECT_EQ(x.reach_slack, y.reach_slack) << at;
+  EXPECT_EQ(x.step_dz_m, y.step_dz_m) << at;
+  FeatureVector fx, fy;
+  compute_features(FeatureSet::kTerrain39, x, fx);
+  compute_features(FeatureSet::kTerrain39, y, fy);
+  EXPECT_EQ(fx, fy) << at;
+}
+
+// A step model without joint angles takes the same steps as one with them:
+// every action from every state of a walk over a rise and a gap (the stance
+// and the masks changing as it goes), and the same start. The walk
+// takes the first stable action of the full model.
+TEST(StepModelTerrain, WithoutJointAnglesEveryTransitionIsTheSameButTheAngles) {
+  const auto map = step_map(0.9, 0.05F, 1.3);
+  for (ComRule rule : {ComRule::kIncentre, ComRule::kFixed}) {
+    StepModelConfig c;
+    c.terrain = map;
+    c.com_rule = rule;
+    c.keep_feet_on_their_side = true;
+    const StepModel full(c, ReferencePath({{0.5, 0.0}, {2.6, 0.0}}));
+    c.joint_angles = false;
+    const StepModel bare(c, ReferencePath({{0.5, 0.0}, {2.6, 0.0}}));
+    const Transition s0 = full.start();
+    expect_same_but_joint_angles(s0, bare.start(), "start");
+    State s = s0.next;
+    Transition a, b;
+    int feasible = 0, masked = 0;
+    for (int k = 0; k < 40; ++k) {
+      int chosen = -1;
+      for (int act = 0; act < full.action_count(); ++act) {
+        full.step(s, act, a);
+        bare.step(s, act, b);
+        expect_same_but_joint_angles(
+            a, b, "step " + std::to_string(k) + " action " + std::to_string(act));
+        (a.outcome == StepOutcome::kInfeasible ? masked : feasible) += 1;
+        if (chosen < 0 && a.outcome == StepOutcome::kStable && act % 7 >= 4) chosen = act;
+      }
+      if (chosen < 0) break;
+      full.step(s, chosen, a);
+      s = a.next;
+    }
+    EXPECT_GT(feasible, 100);
+    EXPECT_GT(masked, 20);
+  }
 }
 
 }  // namespace

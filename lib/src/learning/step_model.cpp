@@ -75,6 +75,23 @@ bool StepModel::legs_reach(const Stance& stance, const Eigen::Matrix3d& R_WB) co
   return true;
 }
 
+bool StepModel::legs_solvable(const Stance& stance, const Eigen::Matrix3d& R_WB,
+                              double& longest2) const {
+  // solve_legs' distance pass, then its IK's success without the angles.
+  const double reach2 = config_.robot.leg_length_m() * config_.robot.leg_length_m();
+  std::array<Eigen::Vector3d, 4> p_HF;
+  longest2 = 0.0;
+  for (Leg leg : kLegs) {
+    p_HF[index(leg)] = foot_from_hip_B(config_.robot, stance, R_WB, leg);
+    const double d2 = p_HF[index(leg)].squaredNorm();
+    if (!(d2 <= reach2)) return false;
+    longest2 = std::max(longest2, d2);
+  }
+  for (Leg leg : kLegs)
+    if (!reach_.solvable(p_HF[index(leg)])) return false;
+  return true;
+}
+
 bool StepModel::swing_reaches_crouched(const State& s, Leg leg,
                                        const Eigen::Vector3d& target) const {
   // The body lowered over the three stance feet until the swing foot reaches
@@ -118,8 +135,10 @@ bool StepModel::shift_com(const std::array<Eigen::Vector3d, 4>& feet, Leg next_l
     return legs_reach(next.stance, next.R_WB);
   };
   double longest2 = 0.0;  // of the last solve: what reach slack needs
+  if (!config_.joint_angles) next.q.fill(Eigen::Vector3d::Zero());
   const auto solve_at = [&](const Eigen::Vector2d& xy) {
     next.stance.body.p_WB.head<2>() = xy;
+    if (!config_.joint_angles) return legs_solvable(next.stance, next.R_WB, longest2);
     return solve_legs(config_.robot, next.stance, next.R_WB, next.q, longest2);
   };
   // Where the legs do not reach at the nominal height (a foot placed a step

@@ -47,6 +47,11 @@ struct StepModelConfig {
   /// check; the footstep planner turns it on.
   bool keep_feet_on_their_side{false};
   double min_side_fraction{0.25};
+  /// Fill State::q, the joint angles (the seed35 features read them). False:
+  /// each leg's inverse kinematics is only checked for a solution, mostly
+  /// without trigonometry, and q is left at zero; every other field of every
+  /// transition is the same. For scorers that never read joint angles.
+  bool joint_angles{true};
 };
 
 /// How one action ended.
@@ -124,6 +129,9 @@ class StepModel {
 
   /// True when every leg of `stance` reaches its foot (no trig; no angles).
   bool legs_reach(const Stance& stance, const Eigen::Matrix3d& R_WB) const;
+
+  /// True exactly when solve_legs would succeed; `longest2` as it gives it.
+  bool legs_solvable(const Stance& stance, const Eigen::Matrix3d& R_WB, double& longest2) const;
 
   /// True when the swing leg reaches `target` once the body has crouched over
   /// the stance feet of `s` (by up to the feet's height spread, at most
