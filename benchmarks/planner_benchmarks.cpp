@@ -44,15 +44,19 @@ void BM_Plan10mRough(benchmark::State& state) {
   q.goal = {10.5, 0.0};
   const planners::FootstepPlanner planner;
   planners::PlanResult r;
-  double path_s = 0.0, trav_s = 0.0, steps_s = 0.0;
+  double path_s = 0.0, trav_s = 0.0, steps_s = 0.0, expansions = 0.0;
   for (auto _ : state) {
     r = planner.plan(q);
     path_s += r.timings.body_path_s;
     trav_s += r.timings.traversability_s;
     steps_s += r.timings.footsteps_s;
+    expansions += r.expansions;
   }
   const double n = static_cast<double>(state.iterations());
   state.counters["steps"] = r.steps;
+  state.counters["search_ms"] = 1e3 * steps_s / n;
+  state.counters["expansions"] = expansions / n;
+  state.counters["expansions_per_s"] = steps_s > 0.0 ? expansions / steps_s : 0.0;
   state.counters["us_per_step"] = 1e6 * steps_s / n / std::max(1, r.steps);
   state.counters["body_path_ms"] = 1e3 * path_s / n;
   state.counters["traversability_ms"] = 1e3 * trav_s / n;
@@ -180,10 +184,11 @@ void BM_PlanRefusal(benchmark::State& state) {
 }
 BENCHMARK(BM_PlanRefusal)->ArgName("medium")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
-/// The step model as FootstepPlanner::plan makes it, on `map`, along +x from
-/// `start` for `length_m`.
+/// The step model as FootstepPlanner::plan makes it for the hand-tuned
+/// scorer (no joint angles), on `map`, along +x from `start` for `length_m`;
+/// `joint_angles` as a learned value would need them.
 StepModel search_model(std::shared_ptr<const FootholdMap> map, const Eigen::Vector2d& start,
-                       double length_m) {
+                       double length_m, bool joint_angles = false) {
   const RobotModel robot;
   StepModelConfig config;
   config.robot = robot;
@@ -192,6 +197,7 @@ StepModel search_model(std::shared_ptr<const FootholdMap> map, const Eigen::Vect
   config.goal_tolerance_m = 0.0;
   config.keep_feet_on_their_side = true;
   config.reward.progress_per_m = kNavigationProgressReward;
+  config.joint_angles = joint_angles;
   return StepModel(config, ReferencePath::straight(start, 0.0, length_m));
 }
 
@@ -216,14 +222,16 @@ void search_counters(benchmark::State& state, const planners::SearchResult& r, d
 }
 
 /// One pass of weighted A* (weight 5) over 5 m: flat, rough (difficulty
-/// 0.5) or gaps (difficulty 0.3).
+/// 0.5) or gaps (difficulty 0.3); the second argument 1: with the joint
+/// angles computed for every transition (what the planner did before it
+/// skipped them for the scorers that do not read them).
 void BM_FootstepSearch(benchmark::State& state) {
   static const std::array<std::shared_ptr<FootholdMap>, 3> maps{
       strip(terrain::TerrainKind::kFlat, 0.0, 6.5), strip(terrain::TerrainKind::kRough, 0.5, 6.5),
       strip(terrain::TerrainKind::kGaps, 0.3, 6.5)};
   const auto& map = maps[static_cast<std::size_t>(state.range(0))];
   const Eigen::Vector2d start(0.5, 0.0), goal(5.5, 0.0);
-  const StepModel model = search_model(map, start, 5.5);
+  const StepModel model = search_model(map, start, 5.5, state.range(1) != 0);
   const State s0 = model.start(start, 0.0).next;
   const HandTunedScorer scorer{RobotModel{}};
   planners::SearchOptions o;
@@ -238,9 +246,10 @@ void BM_FootstepSearch(benchmark::State& state) {
   }
   search_counters(state, r, expansions, seconds);
   state.SetLabel(std::string(std::array{"flat", "rough", "gaps"}[state.range(0)]) + " " +
-                 std::string(planners::to_string(r.status)));
+                 std::string(planners::to_string(r.status)) +
+                 (state.range(1) != 0 ? " +angles" : ""));
 }
-BENCHMARK(BM_FootstepSearch)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FootstepSearch)->ArgsProduct({{0, 1, 2}, {0, 1}})->Unit(benchmark::kMillisecond);
 
 /// The receding-horizon driver (its defaults) over 40 m of flat ground.
 void BM_SearchReceding40mFlat(benchmark::State& state) {
