@@ -101,10 +101,11 @@ struct PlanRequest {
   double start_replace_radius_m{-1.0};
 };
 
-/// Where a plan's time went [s].
+/// Where a plan's time went [s]: traversability, body path and search.
 struct PlanTimings {
   double traversability_s{0.0};  ///< the body feasibility map and the connectivity check
   double body_path_s{0.0};
+  /// The footstep search (PlanRequest::search: a step loop or A*), start stance included.
   double footsteps_s{0.0};
   double total_s{0.0};
 };
