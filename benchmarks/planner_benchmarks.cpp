@@ -111,6 +111,57 @@ BENCHMARK(BM_BodyPath)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(20);
 
+/// The walls maps of BM_BodyPath as body feasibility maps.
+const planners::BodyFeasibilityMap& walls_feasibility(int slalom) {
+  static const auto make = [](bool three) {
+    HeightGrid g = HeightGrid::flat({0.0, -3.0}, 500, 300, 0.02);
+    for (int j = 0; j < g.geometry.ny; ++j)
+      for (int i = 0; i < g.geometry.nx; ++i) {
+        const Eigen::Vector2d p = g.geometry.centre_W(i, j);
+        const bool one = std::abs(p.x() - 5.0) < 0.2 && p.y() < 1.5;
+        const bool left = std::abs(p.x() - 3.0) < 0.2 && p.y() < 1.5;
+        const bool mid = std::abs(p.x() - 5.0) < 0.2 && p.y() > -1.5;
+        const bool right = std::abs(p.x() - 7.0) < 0.2 && p.y() < 1.5;
+        if (three ? (left || mid || right) : one) g.at(i, j) = 1.0F;
+      }
+    return planners::BodyFeasibilityMap::build(FootholdMap::from_heights(g), RobotModel{});
+  };
+  static const planners::BodyFeasibilityMap one = make(false), three = make(true);
+  return slalom != 0 ? three : one;
+}
+
+/// The SE(2) body path over the feasibility map (the planner's own), after
+/// the single turns fail: time, how often a path was found, its objective
+/// (length + weighted feasibility cost) and length, over seeds 1, 2, ….
+void BM_BodyPathSe2(benchmark::State& state) {
+  const auto planner = static_cast<planners::BodyPathPlanner>(state.range(0));
+  const planners::BodyFeasibilityMap& map = walls_feasibility(static_cast<int>(state.range(1)));
+  planners::BodyPathOptions o;
+  o.planner = planner;
+  o.optimize_time_s = 1e-3 * static_cast<double>(state.range(2));
+  o.turning_radius_m = 2.5 * RobotModel{}.body_length_m;
+  const planners::BodyPathPrior prior(o);
+  double length = 0.0, cost = 0.0;
+  int found = 0;
+  std::uint64_t seed = 0;
+  for (auto _ : state) {
+    const planners::BodyPath p = prior.plan(map, {1.0, -1.0, 0.0}, {9.0, -1.0}, ++seed);
+    found += p.found;
+    cost += p.cost;
+    for (std::size_t k = 1; k < p.points.size(); ++k)
+      length += (p.points[k] - p.points[k - 1]).norm();
+  }
+  state.counters["found"] = static_cast<double>(found) / static_cast<double>(state.iterations());
+  state.counters["length_m"] = length / std::max(1, found);
+  state.counters["cost_m"] = cost / std::max(1, found);
+  state.SetLabel(std::string(planners::to_string(planner)) +
+                 (state.range(1) != 0 ? " slalom" : " wall"));
+}
+BENCHMARK(BM_BodyPathSe2)
+    ->ArgsProduct({{0, 1, 2, 3}, {0, 1}, {50, 250}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(10);
+
 /// A flat 5 m × 3 m map at 2 cm for the robot (`medium` != 0: the medium
 /// preset, else small), optionally with a wall of twice its step height across
 /// x ∈ [2.4, 2.7) that disconnects x = 1 from x = 4.2.

@@ -35,7 +35,6 @@ add_library(footfall_planners SHARED
   src/search_receding.cpp
   src/step_loop.cpp
   src/traversability.cpp
-  src/turning_arc.cpp
 )
 add_library(footfall::planners ALIAS footfall_planners)
 set_target_properties(footfall_planners PROPERTIES OUTPUT_NAME footfall_planners

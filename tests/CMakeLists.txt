@@ -54,7 +54,7 @@ gtest_discover_tests(footfall_terrain_tests DISCOVERY_TIMEOUT 60)
 # The picture test reads its PNGs back with cairo.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
-add_executable(footfall_planners_tests planners/ompl_info_test.cpp planners/footstep_planner_test.cpp
+add_executable(footfall_planners_tests planners/ompl_info_test.cpp planners/footstep_planner_test.cpp planners/body_path_test.cpp
                planners/body_feasibility_test.cpp planners/connectivity_test.cpp
                planners/footstep_search_test.cpp planners/plan_drawing_test.cpp
                planners/recorded_plans_test.cpp)

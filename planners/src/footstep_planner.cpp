@@ -47,6 +47,7 @@ std::string check_request(const PlanRequest& q) {
   try {
     q.robot.validate();
     q.feasibility.validate();
+    q.body_path.validate();
     q.astar.validate();
   } catch (const Error& e) {
     return e.what();
