@@ -342,28 +342,46 @@ double pose_cost(const BodyFeasibilityMap& map, double weight, double x, double 
   return std::isfinite(c) ? 1.0 + weight * (c - 1.0) : c;
 }
 
-/// Length plus weight × ∫(feasibility cost − 1) ds, integrated by OMPL along
-/// the Dubins motions (trapezoids at the validity-check resolution).
+/// Length plus weight × ∫(feasibility cost − 1) ds.
 class FeasibilityObjective final : public ob::StateCostIntegralObjective {
  public:
   FeasibilityObjective(const ob::SpaceInformationPtr& si, const BodyFeasibilityMap& map,
-                       double weight)
-      : ob::StateCostIntegralObjective(si, true), map_(map), weight_(weight) {
+                       double weight, double step)
+      : ob::StateCostIntegralObjective(si, true), map_(map), weight_(weight), step_(step) {
     setCostToGoHeuristic(&ob::goalRegionCostToGo);
   }
   ob::Cost stateCost(const ob::State* s) const override {
     const auto* q = s->as<Se2>();
     return ob::Cost(pose_cost(map_, weight_, q->getX(), q->getY(), q->getYaw()));
   }
-  /// Admissible: the integrand is at least 1 and a Dubins path at least as
-  /// long as the straight line.
+  /// Along the chord at its heading, as the motion is walked
+  /// (HeadingMotionValidator), by trapezoids every `step`.
+  ob::Cost motionCost(const ob::State* a, const ob::State* b) const override {
+    const auto* p = a->as<Se2>();
+    const auto* q = b->as<Se2>();
+    const double dx = q->getX() - p->getX(), dy = q->getY() - p->getY();
+    const double length = std::hypot(dx, dy);
+    if (!(length > 1e-9)) return ob::Cost(0.0);
+    const double yaw = std::atan2(dy, dx);
+    const int n = std::max(1, static_cast<int>(std::ceil(length / step_)));
+    double sum = 0.0;
+    double prev = pose_cost(map_, weight_, p->getX(), p->getY(), yaw);
+    for (int k = 1; k <= n; ++k) {
+      const double t = static_cast<double>(k) / n;
+      const double c = pose_cost(map_, weight_, p->getX() + t * dx, p->getY() + t * dy, yaw);
+      sum += 0.5 * (prev + c) * length / n;
+      prev = c;
+    }
+    return ob::Cost(sum);
+  }
+  /// Admissible: the integrand is at least 1.
   ob::Cost motionCostHeuristic(const ob::State* a, const ob::State* b) const override {
     return ob::Cost(si_->distance(a, b));
   }
 
  private:
   const BodyFeasibilityMap& map_;
-  double weight_;
+  double weight_, step_;
 };
 
 /// The goal: its position at any of the listed yaws (the roots RRT-Connect's
@@ -596,6 +614,12 @@ BodyPath BodyPathPrior::plan(const BodyFeasibilityMap& map, const Eigen::Vector3
     }
   }
 
+  // PRM* in this space trips an assertion of OMPL's SO2 distance (a state
+  // outside its bounds, not yet traced), which aborts the process: refused
+  // here, the caller's R² fallback runs it instead.
+  if (options_.planner == BodyPathPlanner::kPrmStar)
+    return done(false, "PRM* does not plan in SE(2); no single turn reaches the goal");
+
   // 2. OMPL in SE(2), the yaw interpolated between poses: the body may turn
   // while it walks (and on the spot) where no single arc gets through. (In
   // the forward space above RRT-Connect's two trees rarely meet: a forward
@@ -632,7 +656,7 @@ BodyPath BodyPathPrior::plan(const BodyFeasibilityMap& map, const Eigen::Vector3
   // region, not a pose: a disc of one cell; the goal itself is appended below.
   if (optimizing) goal->setThreshold(g.cell_m);
   pdef->setGoal(goal);
-  auto objective = std::make_shared<FeasibilityObjective>(si, map, w);
+  auto objective = std::make_shared<FeasibilityObjective>(si, map, w, step);
   pdef->setOptimizationObjective(objective);
   const double extent = std::max(g.max_W().x() - g.origin_W.x(), g.max_W().y() - g.origin_W.y());
   const ob::PlannerPtr planner =
