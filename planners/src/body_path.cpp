@@ -374,9 +374,12 @@ class FeasibilityObjective final : public ob::StateCostIntegralObjective {
     }
     return ob::Cost(sum);
   }
-  /// Admissible: the integrand is at least 1.
+  /// Admissible: the integrand is at least 1 and a turn on the spot costs
+  /// nothing, so the planar distance (not SE(2)'s, which counts the turn).
   ob::Cost motionCostHeuristic(const ob::State* a, const ob::State* b) const override {
-    return ob::Cost(si_->distance(a, b));
+    const auto* p = a->as<Se2>();
+    const auto* q = b->as<Se2>();
+    return ob::Cost(std::hypot(q->getX() - p->getX(), q->getY() - p->getY()));
   }
 
  private:
