@@ -19,7 +19,7 @@ enum class BodyPathPlanner : std::uint8_t {
   kRrtConnect,  ///< "rrt_connect": stops at the first path (the default)
   kRrtStar,     ///< "rrt_star": optimizes path length for optimize_time_s
   kBitStar,     ///< "bit_star": optimizes path length for optimize_time_s
-  kPrmStar,     ///< "prm_star": optimizes path length for optimize_time_s
+  kPrmStar,  ///< "prm_star": optimizes path length for optimize_time_s (R² only: refused in SE(2))
 };
 std::string_view to_string(BodyPathPlanner planner);
 /// @throws Error for an unknown name.
