@@ -31,6 +31,7 @@ inline constexpr std::size_t kMaxMessageBytes = 2000;
 /// alike.
 class Error : public std::runtime_error {
  public:
+  /// `what` becomes the message, made printable and cut at kMaxMessageBytes.
   explicit Error(std::string_view what) : std::runtime_error(printable(what, kMaxMessageBytes)) {}
 };
 
@@ -39,6 +40,8 @@ namespace detail {
 /// Splits "a, b, c" (the stringised macro arguments) at top-level commas.
 std::string_view next_name(std::string_view& names);
 
+/// Throws the Error of a failed FOOTFALL_CHECK: the condition's text, then
+/// each listed expression's text and value (17 significant digits).
 template <typename... Values>
 [[noreturn]] void check_failed(const char* condition, std::string_view names,
                                const Values&... values) {

@@ -14,15 +14,18 @@
 
 namespace footfall::io {
 
+/// A colour: red, green, blue, 0–255 each.
 using Rgb = std::array<std::uint8_t, 3>;
 
+/// A width × height picture of 8-bit RGB pixels, filled with one colour at first.
 class Image {
  public:
   /// @throws Error for a size that is not positive or above 16384 a side.
   Image(int width, int height, Rgb fill = {255, 255, 255});
 
-  int width() const { return width_; }
-  int height() const { return height_; }
+  int width() const { return width_; }    ///< in pixels
+  int height() const { return height_; }  ///< in pixels
+  /// The colour of pixel (x, y). @throws Error outside the image.
   Rgb pixel(int x, int y) const;
   /// Sets a pixel; outside the image nothing happens.
   void set(int x, int y, Rgb colour);
@@ -43,9 +46,11 @@ Rgb colour_map(double t);
 
 /// Maps world x–y to pixels of a picture of a grid, +y up.
 struct MapView {
-  GridGeometry geometry{};
-  double pixels_per_m{1.0};
-  int width{1}, height{1};
+  GridGeometry geometry{};   ///< the grid drawn; its min corner is the bottom-left pixel corner
+  double pixels_per_m{1.0};  ///< scale [pixels/m]
+  int width{1};              ///< picture width [pixels]
+  int height{1};             ///< picture height [pixels]
+  /// The pixel coordinates of a world point (fractional; y grows downwards).
   Eigen::Vector2d to_pixel(const Eigen::Vector2d& p_W) const;
   /// The world point at the centre of pixel (px, py).
   Eigen::Vector2d to_world(int px, int py) const;

@@ -16,10 +16,10 @@ namespace footfall {
 /// The report's grid (`seed70`) is 5 × 14 with first_row = 1: no zero or
 /// backward step. A grid with first_row ≤ 0 lets a foot stay or step back.
 struct ActionGrid {
-  int columns{5};
-  int rows{14};
-  int first_row{1};
-  double cell_m{0.02};
+  int columns{5};    ///< placements across the heading (dy); the middle one is dy = 0
+  int rows{14};      ///< placements along the heading (dx)
+  int first_row{1};  ///< dx of the first row, in cells: 1 = the shortest step is one cell forward
+  double cell_m{0.02};  ///< spacing of the placements [m]
 
   /// Number of actions, columns · rows.
   int size() const { return columns * rows; }
@@ -45,6 +45,7 @@ inline constexpr int kMaxActions = 256;
 /// aside; for turning and goal-directed plans).
 /// @throws Error for an unknown name.
 ActionGrid action_grid_preset(std::string_view name, double cell_m);
+/// The names action_grid_preset accepts, for help texts.
 std::span<const std::string_view> action_grid_names();
 
 }  // namespace footfall

@@ -24,12 +24,15 @@ inline constexpr double kHeightTolerance_m = 1e-4;
 /// [origin.x + i·cell, origin.x + (i+1)·cell) × [origin.y + j·cell, …) [m].
 struct GridGeometry {
   Eigen::Vector2d origin_W{Eigen::Vector2d::Zero()};  ///< the min corner
-  double cell_m{0.02};
-  int nx{0};
-  int ny{0};
+  double cell_m{0.02};                                ///< edge length of a square cell [m]
+  int nx{0};                                          ///< cells along x
+  int ny{0};                                          ///< cells along y
 
+  /// nx · ny.
   std::size_t cell_count() const { return static_cast<std::size_t>(nx) * ny; }
+  /// The max corner, one past the last cell [m].
   Eigen::Vector2d max_W() const { return origin_W + cell_m * Eigen::Vector2d(nx, ny); }
+  /// The centre of cell (i, j) [m]; not checked against the grid.
   Eigen::Vector2d centre_W(int i, int j) const {
     return origin_W + cell_m * Eigen::Vector2d(i + 0.5, j + 0.5);
   }
@@ -41,10 +44,12 @@ struct GridGeometry {
 /// Heights on a grid, row-major with x fastest (index i + j·nx); NaN where
 /// there is no support (a gap, a hole, nothing measured) [m].
 struct HeightGrid {
-  GridGeometry geometry{};
-  std::vector<float> height_m;
+  GridGeometry geometry{};      ///< where the heights lie
+  std::vector<float> height_m;  ///< geometry.cell_count() heights, index i + j·nx [m]
 
+  /// The height of cell (i, j) [m]; (i, j) must lie inside the grid.
   float at(int i, int j) const { return height_m[static_cast<std::size_t>(j) * geometry.nx + i]; }
+  /// The height of cell (i, j), to write [m]; (i, j) must lie inside the grid.
   float& at(int i, int j) { return height_m[static_cast<std::size_t>(j) * geometry.nx + i]; }
   /// nx × ny cells of `cell_m` from the min corner `origin_W`, every one at `z_m`.
   [[nodiscard]] static HeightGrid flat(const Eigen::Vector2d& origin_W, int nx, int ny,
@@ -62,21 +67,26 @@ enum class FootholdReason : std::uint8_t {
   kTooRough,   ///< "too_rough": plane-fit residual above the limit
   kNearEdge,   ///< "near_edge": closer to an edge or step than the limit
 };
+/// The reason's name ("too_steep").
 std::string_view to_string(FootholdReason reason);
+/// Every reason's name, in the enum's order.
 std::span<const std::string_view> foothold_reason_names();
 
 /// One cell: 32 bytes.
 struct FootholdCell {
   float height_m{std::numeric_limits<float>::quiet_NaN()};  ///< top walkable surface
-  float normal_x{0.0F};  ///< unit surface normal (plane fit inside the foot radius)
-  float normal_y{0.0F};
-  float normal_z{1.0F};
+  float normal_x{0.0F};         ///< unit surface normal (plane fit inside the foot radius)
+  float normal_y{0.0F};         ///< y of the unit normal
+  float normal_z{1.0F};         ///< z of the unit normal (+z up on flat ground)
   float slope_rad{0.0F};        ///< angle of the normal from +z
   float roughness_m{0.0F};      ///< RMS residual of the plane fit
   float edge_distance_m{0.0F};  ///< to the nearest edge, step or unsupported cell (capped)
+  /// Whether a foot may stand here, and why not; kNoSupport until the map is built.
   FootholdReason reason{FootholdReason::kNoSupport};
 
+  /// A foot may stand here (reason is kValid).
   bool valid() const { return reason == FootholdReason::kValid; }
+  /// The unit surface normal as a vector.
   Eigen::Vector3d normal() const { return {normal_x, normal_y, normal_z}; }
 };
 static_assert(sizeof(FootholdCell) <= 32, "a foothold cell must stay within 32 bytes");
@@ -109,6 +119,8 @@ struct FootholdOptions {
   /// supported cells, corrected for the fit's degrees of freedom, capped at
   /// max_noise_estimate_m (a rough field must not raise its own limit).
   bool estimate_noise{true};
+  /// The most the estimated noise may count for: a cap of a centimetre keeps
+  /// a genuinely rough field from passing as noisy, flat ground [m].
   double max_noise_estimate_m{0.01};
   /// Vertical quantisation of the heights: a voxel map's resolution; 0 =
   /// exact. Terrain::sample sets it to the octree's resolution [m].
@@ -143,8 +155,11 @@ class FootholdMap {
   static FootholdMap from_heights(const HeightGrid& heights, const FootholdOptions& options = {},
                                   std::string_view what = "height grid");
 
+  /// The grid of the heights the map was built from.
   const GridGeometry& geometry() const { return geometry_; }
+  /// The options the map was built with.
   const FootholdOptions& options() const { return options_; }
+  /// True for a default-constructed map, which has no cells.
   bool empty() const { return cells_.empty(); }
 
   /// The cell under (x, y), or nullptr outside the grid.
@@ -155,9 +170,11 @@ class FootholdMap {
     return &cells_[static_cast<std::size_t>(static_cast<int>(v)) * geometry_.nx +
                    static_cast<std::size_t>(static_cast<int>(u))];
   }
+  /// Cell (i, j); (i, j) must lie inside the grid.
   const FootholdCell& cell(int i, int j) const {
     return cells_[static_cast<std::size_t>(j) * geometry_.nx + i];
   }
+  /// All cells, row-major with x fastest (index i + j·nx).
   std::span<const FootholdCell> cells() const { return cells_; }
 
   /// Fraction of cells that are valid footholds.

@@ -12,6 +12,7 @@ namespace footfall {
 /// The enumerator's value is the report's number minus one.
 enum class Leg : std::uint8_t { kLF = 0, kRF = 1, kLH = 2, kRH = 3 };
 
+/// All four legs in enumerator order, to loop over.
 inline constexpr std::array<Leg, 4> kLegs{Leg::kLF, Leg::kRF, Leg::kLH, Leg::kRH};
 
 /// True for the left legs (LF, LH).

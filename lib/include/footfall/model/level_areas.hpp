@@ -34,6 +34,7 @@ struct LevelAreaShare {
   int areas{0};          ///< level areas found
   std::size_t cells{0};  ///< their interior cells
   std::size_t valid{0};  ///< of which valid footholds
+  /// valid / cells; 0 when there are no interior cells.
   double share() const { return cells == 0 ? 0.0 : static_cast<double>(valid) / cells; }
 };
 

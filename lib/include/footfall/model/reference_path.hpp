@@ -9,11 +9,11 @@ namespace footfall {
 
 /// Closest point of a path to a query point.
 struct PathProjection {
-  double arclength_m{0.0};        ///< distance along the path to the closest point
-  double distance_m{0.0};         ///< unsigned distance from the query to the path
-  double signed_distance_m{0.0};  ///< positive when the query is left of the path
-  double tangent_yaw_rad{0.0};    ///< heading of the path at the closest point
-  Eigen::Vector2d point{Eigen::Vector2d::Zero()};
+  double arclength_m{0.0};                         ///< distance along the path to the closest point
+  double distance_m{0.0};                          ///< unsigned distance from the query to the path
+  double signed_distance_m{0.0};                   ///< positive when the query is left of the path
+  double tangent_yaw_rad{0.0};                     ///< heading of the path at the closest point
+  Eigen::Vector2d point{Eigen::Vector2d::Zero()};  ///< the closest point itself, in W [m]
 };
 
 /// A polyline in the world frame's x-y plane, with arclength.
@@ -29,7 +29,9 @@ class ReferencePath {
   /// Closest point, its arclength, the distance and the tangent there.
   PathProjection project(const Eigen::Vector2d& p) const;
 
+  /// The vertices, as given [m].
   const std::vector<Eigen::Vector2d>& points() const { return points_; }
+  /// Total length along the polyline [m].
   double length_m() const { return cumulative_.back(); }
 
  private:

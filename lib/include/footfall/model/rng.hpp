@@ -12,8 +12,11 @@ namespace footfall {
 /// xoshiro256** seeded through splitmix64.
 class Rng {
  public:
+  /// Expands `seed` into the four state words with splitmix64; any seed, 0
+  /// included, gives a valid state.
   explicit Rng(std::uint64_t seed);
 
+  /// The next 64 random bits, and the generator moves on.
   std::uint64_t next();
   /// Uniform in [0, 1) with 53 random bits.
   double uniform01();

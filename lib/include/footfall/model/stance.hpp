@@ -13,10 +13,10 @@ namespace footfall {
 /// The body pose X_WB: position of the body origin (the COM) in world frame W
 /// and fixed-axis roll/pitch/yaw about X/Y/Z (REP-103) [m, rad].
 struct BodyPose {
-  Eigen::Vector3d p_WB{Eigen::Vector3d::Zero()};
-  double roll_rad{0.0};
-  double pitch_rad{0.0};
-  double yaw_rad{0.0};
+  Eigen::Vector3d p_WB{Eigen::Vector3d::Zero()};  ///< body origin (the COM) in W [m]
+  double roll_rad{0.0};                           ///< about the world x axis, applied first [rad]
+  double pitch_rad{0.0};                          ///< about the world y axis [rad]
+  double yaw_rad{0.0};  ///< about the world z axis, applied last: the heading [rad]
 
   /// R_WB = Rz(yaw) · Ry(pitch) · Rx(roll).
   Eigen::Matrix3d R_WB() const;
@@ -25,9 +25,10 @@ struct BodyPose {
 /// Four feet on the ground in world frame, the body, and the next leg to lift.
 struct Stance {
   std::array<Eigen::Vector3d, 4> p_WF{};  ///< feet in W, indexed by index(Leg)
-  BodyPose body{};
-  Leg next_leg{Leg::kLH};
+  BodyPose body{};                        ///< the body over these feet
+  Leg next_leg{Leg::kLH};                 ///< the leg that lifts in the next step
 
+  /// The foot of `leg` in W [m].
   const Eigen::Vector3d& foot(Leg leg) const { return p_WF[index(leg)]; }
   /// Hip of `leg` in W [m].
   Eigen::Vector3d hip_W(const RobotModel& robot, Leg leg) const;
