@@ -22,11 +22,12 @@
 
 namespace footfall {
 
+/// The parameters of the `refine` rule.
 struct RefineOptions {
   double pull_weight_per_m{0.5};  ///< objective t − w·|p − p_nominal|² [1/m]
   double reach_slack{0.97};       ///< feet within slack × leg length of their hips
   int nominal_step_cells{3};      ///< the next leg lands this many grid cells ahead of its hip
-  SolverOptions solver{};
+  SolverOptions solver{};         ///< tolerances and budget of the SLSQP solve
 };
 
 /// The data of one COM-shift problem, with the body orientation and height
@@ -36,13 +37,13 @@ struct ComShiftInput {
   Eigen::Vector3d landing_W{Eigen::Vector3d::Zero()};  ///< the next leg's nominal landing
   int next_leg{0};                                     ///< index of the next leg
   std::array<Eigen::Vector2d, 8> hull{};               ///< four-foot support polygon (CCW)
-  int hull_size{0};
+  int hull_size{0};                            ///< vertices of `hull` in use (3 or 4 when valid)
   std::array<Eigen::Vector3d, 4> p_WF{};       ///< feet
   std::array<Eigen::Vector3d, 4> hip_off_W{};  ///< R_WB · hip_B per leg
-  double body_z{0.0};
-  double reach_m{0.0};  ///< slack × leg length
-  Eigen::Vector2d from_xy{Eigen::Vector2d::Zero()};
-  Eigen::Vector2d nominal_xy{Eigen::Vector2d::Zero()};
+  double body_z{0.0};                          ///< body height in W, fixed during the shift [m]
+  double reach_m{0.0};                         ///< slack × leg length
+  Eigen::Vector2d from_xy{Eigen::Vector2d::Zero()};     ///< the COM before the shift [m]
+  Eigen::Vector2d nominal_xy{Eigen::Vector2d::Zero()};  ///< where the pull draws the COM [m]
   bool valid{false};  ///< false when a triangle or the polygon is degenerate
 };
 
@@ -70,8 +71,13 @@ bool refine_feasible(const ComShiftInput& in, const Eigen::Vector2d& p);
 /// for each leg, and the same for the next leg's landing point.
 class ComShiftProblem final : public SmoothProblem {
  public:
+  /// Keeps a reference to `in`, which must outlive the problem; `pull_weight`
+  /// is w above [1/m].
   ComShiftProblem(const ComShiftInput& in, double pull_weight);
+  /// 3: the COM's x and y and the auxiliary margin t.
   int dimension() const override { return 3; }
+  /// Three triangle edges, then the polygon's edges, then five reach limits
+  /// (four feet and the next leg's landing).
   int constraint_count() const override;
   double objective(std::span<const double> x, std::span<double> grad) const override;
   double constraint(int i, std::span<const double> x, std::span<double> grad) const override;
@@ -88,11 +94,13 @@ class ComShiftProblem final : public SmoothProblem {
 
 /// What `refine` chose.
 struct ComRefinement {
-  Eigen::Vector2d com_xy{Eigen::Vector2d::Zero()};
-  double margin_m{0.0};  ///< swing-triangle margin at com_xy
+  Eigen::Vector2d com_xy{Eigen::Vector2d::Zero()};  ///< the COM to shift to, in W [m]
+  double margin_m{0.0};                             ///< swing-triangle margin at com_xy
+  /// refine_objective at com_xy; at the old COM when no candidate was feasible.
   double objective{0.0};
+  /// How the solve ended; kFailure when it did not run (a degenerate input).
   SolverStatus solver{SolverStatus::kFailure};
-  int evaluations{0};
+  int evaluations{0};  ///< objective evaluations the solver spent
   /// The solver failed or its point broke a constraint: `com_xy` is the best
   /// feasible warm-start candidate (incentre, centroid or the old COM) instead.
   bool fell_back{false};

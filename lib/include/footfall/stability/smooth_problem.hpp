@@ -13,7 +13,9 @@ namespace footfall {
 class SmoothProblem {
  public:
   virtual ~SmoothProblem() = default;
+  /// The number of variables, the size of x.
   virtual int dimension() const = 0;
+  /// The number of constraints g_i, i = 0..constraint_count()−1.
   virtual int constraint_count() const = 0;
   /// f(x); fills `grad` (size dimension()) when it is not empty.
   virtual double objective(std::span<const double> x, std::span<double> grad) const = 0;
@@ -30,20 +32,23 @@ enum class SolverStatus : std::uint8_t {
   kInvalidArguments,  ///< bad bounds, start point or sizes
   kFailure,           ///< any other solver failure (including out of memory)
 };
+/// The status's name ("max_evaluations").
 std::string_view to_string(SolverStatus status);
 
+/// Stopping rules and tolerances of one solve.
 struct SolverOptions {
-  double xtol_abs{1e-6};
-  double ftol_abs{1e-10};
-  int max_evaluations{200};
-  double constraint_tolerance{1e-10};
+  double xtol_abs{1e-6};     ///< stop when every variable moves less than this (the units of x)
+  double ftol_abs{1e-10};    ///< stop when the objective changes less than this
+  int max_evaluations{200};  ///< objective evaluations before giving up
+  double constraint_tolerance{1e-10};  ///< g_i(x) up to this counts as satisfied
 };
 
+/// The outcome of one solve.
 struct SolverResult {
   std::vector<double> x;  ///< best point the solver returned (the start on invalid input)
-  double value{0.0};
-  SolverStatus status{SolverStatus::kFailure};
-  int evaluations{0};
+  double value{0.0};      ///< f at x, the best value the solver found
+  SolverStatus status{SolverStatus::kFailure};  ///< how the solve ended
+  int evaluations{0};                           ///< objective evaluations spent
 };
 
 /// Maximises with NLopt's SLSQP from `x0` inside the bounds. Never throws for
