@@ -13,22 +13,26 @@
 
 namespace footfall {
 
+/// Whether features are used raw or centred and scaled.
 enum class Scaling : std::uint8_t {
   kRaw,     ///< "raw": φ as computed (the report)
   kScaled,  ///< "scaled": (φ − φ_nominal) / unit, per feature
 };
 
+/// The mode's name, as accepted by scaling_from_string ("scaled").
 std::string_view to_string(Scaling scaling);
 /// @throws Error naming the unknown mode.
 Scaling scaling_from_string(std::string_view name);
+/// Every mode's name, in the enum's order, for help texts.
 std::span<const std::string_view> scaling_names();
 
 /// Per-feature centre and scale: φ_scaled = (φ − centre) / scale.
 struct FeatureScaling {
-  Scaling mode{Scaling::kScaled};
-  Eigen::VectorXd centre;
-  Eigen::VectorXd scale;
+  Scaling mode{Scaling::kScaled};  ///< the mode the centre and scale were made for
+  Eigen::VectorXd centre;          ///< subtracted from each raw feature, in the feature's unit
+  Eigen::VectorXd scale;           ///< each centred feature is divided by this (positive)
 
+  /// Scales `phi` in place; its size must match centre and scale.
   void apply(FeatureVector& phi) const { phi = (phi - centre).cwiseQuotient(scale); }
 };
 

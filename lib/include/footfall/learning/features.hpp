@@ -21,9 +21,11 @@ enum class FeatureSet : std::uint8_t {
   kTerrain39,
 };
 
+/// The set's name, as accepted by feature_set_from_string ("terrain39").
 std::string_view to_string(FeatureSet set);
 /// @throws Error naming the unknown set.
 FeatureSet feature_set_from_string(std::string_view name);
+/// Every set's name, in the enum's order, for help texts.
 std::span<const std::string_view> feature_set_names();
 
 /// Edge distances above this read as "far from any edge" [m].
@@ -31,6 +33,7 @@ inline constexpr double kEdgeFeatureCap_m = 0.1;
 
 /// Largest feature dimension, so feature vectors live on the stack.
 inline constexpr int kMaxFeatures = 64;
+/// φ(s): a column vector of at most kMaxFeatures entries, without heap allocation.
 using FeatureVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxFeatures, 1>;
 
 /// Number of features in `set`.
@@ -57,6 +60,7 @@ enum class FeatureKind : std::uint8_t {
 
 /// Name ("foot_LF_x") and kind of feature `i` of `set`.
 std::string feature_name(FeatureSet set, int i);
+/// The kind of feature `i` of `set`. @throws Error when `i` is outside the set.
 FeatureKind feature_kind(FeatureSet set, int i);
 
 /// Raw (unscaled) φ(s) of `set`, written into `out` (resized, no heap).

@@ -10,6 +10,7 @@
 
 namespace footfall {
 
+/// How choose_action picks among the feasible actions.
 struct PolicyOptions {
   double epsilon{0.0};          ///< probability of a uniform feasible action
   double tie_tolerance{1e-12};  ///< scores this close tie; the RNG breaks ties
@@ -25,7 +26,7 @@ struct Choice {
   int action{-1};        ///< −1 when no action is feasible (Stuck)
   int feasible{0};       ///< feasible actions seen
   bool explored{false};  ///< chosen uniformly (ε) rather than greedily
-  double score{0.0};
+  double score{0.0};     ///< the scorer's score of the chosen step; 0 when explored
 };
 
 /// Scores every feasible action from `s` and writes the chosen one's

@@ -6,6 +6,7 @@
 
 namespace footfall {
 
+/// The constants of the reward; the defaults are the report's.
 struct RewardOptions {
   double fall_reward{-100.0};   ///< r_s on a fall
   double stuck_reward{-100.0};  ///< reward when no feasible action is left
@@ -22,6 +23,8 @@ struct RewardOptions {
   double step_cost{0.0};
 };
 
+/// RewardOptions::progress_per_m for goal-directed planning: one reward unit
+/// per metre the COM advances along the path [1/m].
 inline constexpr double kNavigationProgressReward = 1.0;
 
 /// True when `s` is a fall: degenerate support or margin below −ε.

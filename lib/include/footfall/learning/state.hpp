@@ -17,9 +17,9 @@ namespace footfall {
 /// The terrain under one foot, as the foothold map gave it when the foot was
 /// placed. On flat ground without a map: level, smooth, no edge near.
 struct FootGround {
-  float slope_rad{0.0F};
-  float roughness_m{0.0F};
-  float edge_distance_m{kFarFromEdge_m};
+  float slope_rad{0.0F};                  ///< angle of the ground normal from +z [rad]
+  float roughness_m{0.0F};                ///< RMS plane-fit residual of the ground [m]
+  float edge_distance_m{kFarFromEdge_m};  ///< to the nearest edge or step, capped [m]
 
   static constexpr float kFarFromEdge_m = 0.25F;  ///< FootholdOptions' default distance cap
 };

@@ -10,6 +10,7 @@
 
 namespace footfall {
 
+/// How a TD error changes the weights.
 enum class UpdateRule : std::uint8_t {
   /// "correct": the semi-gradient update W ← W + α·δ·φ(s).
   kSemiGradient,
@@ -18,9 +19,11 @@ enum class UpdateRule : std::uint8_t {
   kSeedLiteral,
 };
 
+/// The rule's name, as accepted by update_rule_from_string ("correct").
 std::string_view to_string(UpdateRule rule);
 /// @throws Error naming the unknown rule.
 UpdateRule update_rule_from_string(std::string_view name);
+/// Every rule's name, in the enum's order, for help texts.
 std::span<const std::string_view> update_rule_names();
 
 /// δ = r + γ·V̂(s') − V̂(s), with V̂(s') = 0 when `terminal`.

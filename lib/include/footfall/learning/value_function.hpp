@@ -10,6 +10,8 @@
 
 namespace footfall {
 
+/// A feature set, its scaling and one weight per feature: the value a
+/// learned scorer ranks afterstates by.
 class ValueFunction {
  public:
   /// @throws Error when the scaling or weights do not match the set's
@@ -26,9 +28,13 @@ class ValueFunction {
   /// Wᵀ φ for an already computed feature vector.
   double value(const FeatureVector& phi) const { return weights_.dot(phi); }
 
+  /// The feature set φ is computed with.
   FeatureSet feature_set() const { return set_; }
+  /// The centre and scale applied to the raw features.
   const FeatureScaling& scaling() const { return scaling_; }
+  /// W, one weight per feature.
   const Eigen::VectorXd& weights() const { return weights_; }
+  /// W, for the TD(0) update to change in place (its size must stay).
   Eigen::VectorXd& weights() { return weights_; }
 
  private:
