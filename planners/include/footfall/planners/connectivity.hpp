@@ -22,19 +22,23 @@ enum class ConnectivityStatus : std::uint8_t {
   kGoalBlocked,   ///< "goal_blocked": no standable pose within the goal tolerance
   kNotConnected,  ///< "not_connected": both standable, no chain of moves between them
 };
+/// The status's name, as accepted by connectivity_status_from_string ("goal_blocked").
 std::string_view to_string(ConnectivityStatus status);
 /// @throws Error for an unknown name.
 ConnectivityStatus connectivity_status_from_string(std::string_view name);
+/// Every status's name, in enum order.
 std::span<const std::string_view> connectivity_status_names();
 
+/// How check_connectivity treats the start.
 struct ConnectivityOptions {
   /// A blocked start is re-placed onto the nearest standable pose within this
   /// distance [m] (BodyFeasibilityMap::nearest_standable); 0 keeps it blocked.
   double start_search_radius_m{0.0};
 };
 
+/// What check_connectivity found, with where and why it stopped.
 struct ConnectivityResult {
-  ConnectivityStatus status{ConnectivityStatus::kNotConnected};
+  ConnectivityStatus status{ConnectivityStatus::kNotConnected};  ///< the outcome
   /// Why it failed: the start's reason (start blocked), the most common reason
   /// among the poses near the goal (goal blocked), or the most common reason
   /// the moves out of the frontier nearest the goal are refused (not connected;
@@ -48,6 +52,7 @@ struct ConnectivityResult {
   std::size_t reached_poses{0};                        ///< poses the flood fill visited
   std::string message;                                 ///< for people; empty when connected
 
+  /// The goal is reachable (status is kConnected).
   bool connected() const { return status == ConnectivityStatus::kConnected; }
 };
 

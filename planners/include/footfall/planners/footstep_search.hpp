@@ -53,8 +53,9 @@
 
 namespace footfall::planners {
 
-/// Largest budgets SearchOptions accepts (memory is reserved against them).
+/// Largest max_expansions SearchOptions accepts (memory is reserved against it).
 inline constexpr int kMaxSearchExpansions = 1'000'000;
+/// Largest max_open SearchOptions accepts.
 inline constexpr int kMaxSearchOpen = 20'000'000;
 
 /// Settings of one search. An aggregate: set the fields you need.
@@ -85,6 +86,7 @@ enum class SearchStatus : std::uint8_t {
   kBudgetExhausted,  ///< "budget_exhausted": expansions or time ran out first
   kOpenListFull,     ///< "open_list_full": the open list reached max_open
 };
+/// The status's name, as accepted by search_status_from_string ("no_path").
 std::string_view to_string(SearchStatus status);
 /// @throws Error for an unknown name.
 SearchStatus search_status_from_string(std::string_view name);
@@ -96,6 +98,7 @@ enum class SearchBudget : std::uint8_t {
   kMaxTime,        ///< "max_time_s"
   kMaxOpen,        ///< "max_open"
 };
+/// The budget's name: the SearchOptions field it stands for ("max_time_s"), or "none".
 std::string_view to_string(SearchBudget budget);
 /// @throws Error for an unknown name.
 SearchBudget search_budget_from_string(std::string_view name);
@@ -103,8 +106,9 @@ SearchBudget search_budget_from_string(std::string_view name);
 /// The outcome. On success the plan ends at the goal; otherwise it ends at
 /// the expanded state nearest the goal (the best partial plan).
 struct SearchResult {
-  SearchStatus status{SearchStatus::kNoPath};
-  SearchBudget budget{SearchBudget::kNone};  ///< set even on success when the schedule was cut
+  SearchStatus status{SearchStatus::kNoPath};  ///< how the search ended
+  SearchBudget budget{SearchBudget::kNone};    ///< set even on success when the schedule was cut
+  /// For people: the steps and weight reached, or which budget ran out and where.
   std::string message;
   std::vector<Transition> transitions;  ///< the steps in order; transitions[k].next is after step k
   std::vector<int> actions;             ///< the action of each step
@@ -115,12 +119,13 @@ struct SearchResult {
   double first_cost{0.0};               ///< of the first solution (0 without one)
   double final_weight{0.0};             ///< weight of the last completed pass (0: none completed)
   int passes{0};                        ///< completed passes of the weight schedule
-  int expansions{0};
-  int generated{0};  ///< stable successors evaluated
-  int windows{1};    ///< searches run (the receding driver runs several)
-  int retries{0};    ///< windows searched again after one made no progress (receding driver)
-  double seconds{0.0};
+  int expansions{0};                    ///< nodes expanded, over all passes (and windows)
+  int generated{0};                     ///< stable successors evaluated
+  int windows{1};                       ///< searches run (the receding driver runs several)
+  int retries{0};       ///< windows searched again after one made no progress (receding driver)
+  double seconds{0.0};  ///< wall time spent searching [s]
 
+  /// expansions / seconds; 0 when no time was measured [1/s].
   double expansions_per_second() const { return seconds > 0.0 ? expansions / seconds : 0.0; }
   /// The state the plan ends in (`start` when it has no step).
   const State& end(const State& start) const {
@@ -155,6 +160,7 @@ struct RecedingOptions {
   double horizon_m{3.0};  ///< each window's sub-goal lies this far ahead along the path
   double commit_m{2.5};   ///< steps are kept until the COM has advanced this far, ≤ horizon_m
   double subgoal_tolerance_m{0.1};  ///< tolerance at a sub-goal (the last window uses the goal's)
+  /// Windows searched before the driver stops (budget_exhausted), > 0.
   int max_windows{10'000};
   /// Windows searched again after a window made no progress, until the plan
   /// gets farther along the path than before: first from the same stance

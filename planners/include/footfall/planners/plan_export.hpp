@@ -17,6 +17,7 @@ namespace footfall::planners {
 /// request, COM track and margins), `ihmc` (plan_to_ihmc_steps) or `csv`
 /// (plan_to_footstep_csv).
 enum class PlanFormat : std::uint8_t { kFootfall, kIhmc, kCsv };
+/// The format's name, as accepted by plan_format_from_string ("ihmc").
 std::string_view to_string(PlanFormat format);
 /// @throws Error "unknown plan format '<name>' (expected footfall, ihmc or csv)".
 PlanFormat plan_format_from_string(std::string_view name);

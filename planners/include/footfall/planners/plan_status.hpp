@@ -8,6 +8,7 @@
 
 namespace footfall::planners {
 
+/// How a plan ended, coarsely; FailureCause says why.
 enum class PlanStatus : std::uint8_t {
   kSuccess,          ///< "success": the COM is within the goal tolerance
   kFell,             ///< "fell": the chosen step's margin went below zero
@@ -16,11 +17,13 @@ enum class PlanStatus : std::uint8_t {
   kInvalidRequest,   ///< "invalid_request": the request is malformed
   kBudgetExhausted,  ///< "budget_exhausted": the step or time budget ran out
 };
+/// The status's name, as in plan files ("no_body_path").
 std::string_view to_string(PlanStatus status);
 /// @throws Error for an unknown name.
 PlanStatus plan_status_from_string(std::string_view name);
 /// Every status name, in enum order.
 std::span<const std::string_view> plan_status_names();
+/// The number of PlanStatus values, for per-status tables.
 inline constexpr int kPlanStatusCount = 6;
 
 /// Why a plan did not succeed: finer than the status (kStuck has two causes,
@@ -41,11 +44,13 @@ enum class FailureCause : std::uint8_t {
   /// poses joins them (a wall, a gap); refused before any foothold is ranked
   kGoalUnreachable,
 };
+/// The cause's name, as in plan files ("goal_unreachable").
 std::string_view to_string(FailureCause cause);
 /// @throws Error for an unknown name.
 FailureCause failure_cause_from_string(std::string_view name);
 /// Every cause name, in enum order.
 std::span<const std::string_view> failure_cause_names();
+/// The number of FailureCause values, for per-cause tables.
 inline constexpr int kFailureCauseCount = 12;
 
 }  // namespace footfall::planners

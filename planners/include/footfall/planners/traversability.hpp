@@ -36,9 +36,14 @@ class TraversabilityGrid {
   /// The feasibility map seen from above: a cell is traversable when the
   /// body can stand there at some yaw, at the lowest cost over yaw.
   static TraversabilityGrid from_feasibility(const BodyFeasibilityMap& map);
+  /// The body may stand in the cell under `p_W` (its cost is finite); false off the grid.
   [[nodiscard]] bool traversable(const Eigen::Vector2d& p_W) const;
   [[nodiscard]] double cost(const Eigen::Vector2d& p_W) const;  ///< +∞ where not traversable
+  /// The coarse grid's cells.
   const GridGeometry& geometry() const { return geometry_; }
+  /// In the cell under `p_W`: the share of valid footholds inside the
+  /// footprint disc (from_footholds) or of yaw bins the body can stand at
+  /// (from_feasibility), in [0, 1]; 0 off the grid.
   [[nodiscard]] double valid_fraction(const Eigen::Vector2d& p_W) const;
 
  private:
