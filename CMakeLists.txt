@@ -14,6 +14,10 @@ option(FOOTFALL_BUILD_CLI "Build the footfall command-line tool" ON)
 option(FOOTFALL_CHECK_HEADERS "Compile every public header on its own (tests/headers)" ON)
 option(FOOTFALL_TEST_CLUSTER "Run the documented Slurm job array on a one-node cluster (tests/cluster)" ON)
 option(FOOTFALL_BUILD_FUZZERS "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
+find_package(Doxygen QUIET)
+option(FOOTFALL_BUILD_REFERENCE
+       "Build the API reference (doxygen, warnings as errors) and test it (api_reference)"
+       ${DOXYGEN_FOUND})
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -53,6 +57,8 @@ endif()
 if(FOOTFALL_BUILD_FUZZERS)
   add_subdirectory(tests/fuzz)
 endif()
+
+add_subdirectory(docs)  # docs/*.md and, by option, the API reference
 
 # ---- The installable package: find_package(footfall CONFIG REQUIRED) --------
 include(CMakePackageConfigHelpers)

@@ -10,7 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   pybind11-dev python3-dev python3-minimal python3-pytest python3-numpy python3-matplotlib
   ompl-demos clang-format clang-tidy clang libclang-rt-14-dev
-  slurm-wlm munge
+  slurm-wlm munge doxygen
 )
 
 missing=()

@@ -124,6 +124,7 @@ add_test(NAME consumer_package
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
                  "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}" "-DLINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
                  -DLIBDIR=${CMAKE_INSTALL_LIBDIR}
+                 -DREFERENCE=${FOOTFALL_BUILD_REFERENCE}
                  "-DPYTHON=$<$<BOOL:${FOOTFALL_BUILD_PYTHON}>:${FOOTFALL_PYTHON3}>"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.cmake)
 set_tests_properties(consumer_package PROPERTIES TIMEOUT 600)

@@ -11,11 +11,16 @@ endif()
 foreach(f include/footfall/footfall.hpp include/footfall/model/foothold_map.hpp
           include/footfall/terrain/terrain.hpp lib/cmake/footfall/footfallConfig.cmake
           lib/cmake/footfall/footfallConfigVersion.cmake share/footfall/terrains/manifest.json
-          share/doc/footfall/LICENSE bin/footfall)
+          share/doc/footfall/LICENSE share/doc/footfall/planning.md
+          share/doc/footfall/pictures/plan_stairs_up.png bin/footfall)
   if(NOT EXISTS ${prefix}/${f})
     message(FATAL_ERROR "the install is missing ${f}")
   endif()
 endforeach()
+# The API reference, where the build made it (FOOTFALL_BUILD_REFERENCE).
+if(REFERENCE AND NOT EXISTS ${prefix}/share/doc/footfall/reference/index.html)
+  message(FATAL_ERROR "the install is missing the API reference (share/doc/footfall/reference)")
+endif()
 
 # footfall's internal headers (lib/internal/) are not installed as API.
 file(GLOB_RECURSE internal RELATIVE ${INTERNAL_DIR} ${INTERNAL_DIR}/*.hpp)
