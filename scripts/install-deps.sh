@@ -12,7 +12,12 @@ packages=(
   python3-venv python3-pip python3-setuptools python3-wheel
   ompl-demos clang-format clang-tidy clang libclang-rt-14-dev
   slurm-wlm munge
+  chromium
 )
+# Node and npm for the 3-D viewer (bindings/viewer): Debian's only where none is
+# installed, since Debian's npm conflicts with a Node that brings its own.
+command -v node >/dev/null 2>&1 || packages+=(nodejs)
+command -v npm >/dev/null 2>&1 || packages+=(npm)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -21,11 +26,23 @@ done
 
 if [ "${#missing[@]}" -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages already installed"
-  exit 0
+else
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  echo "install-deps: installing ${missing[*]}"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-sudo=""
-[ "$(id -u)" -eq 0 ] || sudo="sudo"
-echo "install-deps: installing ${missing[*]}"
-$sudo apt-get update -qq
-DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# The viewer's npm packages (three, and puppeteer-core for its test), as pinned
+# by bindings/viewer/package-lock.json; skipped when node_modules was installed
+# from exactly that lockfile (its checksum is kept there after npm ci).
+viewer="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/bindings/viewer"
+lock_sum="$(sha256sum "$viewer/package-lock.json" | cut -d' ' -f1)"
+if [ "$(cat "$viewer/node_modules/.lockfile.sha256" 2>/dev/null)" = "$lock_sum" ]; then
+  echo "install-deps: bindings/viewer/node_modules matches its lockfile"
+else
+  echo "install-deps: npm ci in bindings/viewer"
+  (cd "$viewer" && npm ci --no-audit --no-fund)
+  echo "$lock_sum" > "$viewer/node_modules/.lockfile.sha256"
+fi
