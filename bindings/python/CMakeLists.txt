@@ -21,6 +21,7 @@ pybind11_add_module(footfall_python MODULE
   src/learning.cpp
   src/planning.cpp
   src/bench.cpp
+  src/viewer.cpp
 )
 set_target_properties(footfall_python PROPERTIES OUTPUT_NAME _footfall
                       LIBRARY_OUTPUT_DIRECTORY ${FOOTFALL_PYTHON_DIR}
@@ -28,7 +29,7 @@ set_target_properties(footfall_python PROPERTIES OUTPUT_NAME _footfall
                       # the module, where a wheel (setup.py) puts them
                       INSTALL_RPATH "$ORIGIN/../../..;$ORIGIN")
 target_link_libraries(footfall_python PRIVATE footfall::core footfall::terrain footfall::planners
-                      footfall::bench
+                      footfall::bench footfall::viewer
                       footfall_warnings)
 target_compile_definitions(footfall_python PRIVATE
   FOOTFALL_SOURCE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

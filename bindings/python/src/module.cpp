@@ -1,6 +1,7 @@
 // The footfall Python module: a table of contents. Each area binds itself in
 // its own file; this one only calls them, in dependency order.
 #include "bindings.hpp"
+#include "viewer.hpp"
 
 PYBIND11_MODULE(_footfall, m) {
   m.doc() =
@@ -14,5 +15,6 @@ PYBIND11_MODULE(_footfall, m) {
   footfall::python::define_learning(m);
   footfall::python::define_planning(m);
   footfall::python::define_bench(m);
+  footfall::python::define_viewer(m);
   m.attr("_source_data_dir") = FOOTFALL_SOURCE_DATA_DIR;
 }
