@@ -14,6 +14,7 @@ option(FOOTFALL_BUILD_CLI "Build the footfall command-line tool" ON)
 option(FOOTFALL_CHECK_HEADERS "Compile every public header on its own (tests/headers)" ON)
 option(FOOTFALL_TEST_CLUSTER "Run the documented Slurm job array on a one-node cluster (tests/cluster)" ON)
 option(FOOTFALL_BUILD_FUZZERS "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
+option(FOOTFALL_TEST_BROWSER "Open a 3-D plan page in headless Chromium (tests/viewer)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -88,6 +88,7 @@ add_test(NAME cli_tests
 set_tests_properties(cli_tests PROPERTIES COST 1000
   ENVIRONMENT "FOOTFALL_CLI=$<TARGET_FILE:footfall>;FOOTFALL_DATA_DIR=${PROJECT_SOURCE_DIR}/data")
 add_subdirectory(readme)
+add_subdirectory(viewer)  # the 3-D plan page: its content, and by option in Chromium
 # The Slurm job array of docs/benchmarks.md on a one-node cluster the test
 # starts (root only; skipped, saying why, elsewhere). Like the header check, a
 # property of the docs and the CLI: the sanitizer presets leave it to the first pass.
