@@ -40,14 +40,22 @@ try {
     if (m.type() === 'error') fail(`console error: ${m.text()}`);
     else if (m.type() === 'warning') console.log(`console warning: ${m.text()}`);
   });
-  tab.on('pageerror', (e) => fail(`page error: ${e.message}`));
+  let pageFailed;  // a page error ends the wait for the first frame at once
+  const failedPage = new Promise((_, reject) => { pageFailed = reject; });
+  failedPage.catch(() => {});  // raced below; failing early is not an unhandled rejection
+  tab.on('pageerror', (e) => {
+    fail(`page error: ${e.message}`);
+    pageFailed(new Error('the page failed before its first frame'));
+  });
   tab.on('requestfailed', (r) => fail(`request failed: ${r.url().slice(0, 100)}`));
   tab.on('request', (r) => {
     const url = r.url();
     if (!url.startsWith('file:') && !url.startsWith('data:')) fail(`the page fetched ${url}`);
   });
   await tab.goto(pathToFileURL(resolve(page)).href, { waitUntil: 'load', timeout: 30000 });
-  await tab.waitForFunction('window.footfallView && window.footfallView.ready', { timeout: 20000 });
+  await Promise.race([
+    tab.waitForFunction('window.footfallView && window.footfallView.ready', { timeout: 20000 }),
+    failedPage]);
 
   const result = await tab.evaluate(() => {
     const view = window.footfallView;
