@@ -1,6 +1,8 @@
 // The plan page's viewer: reads the plan embedded in #plan-data and draws it
 // with three.js (r@THREE_VERSION@). World frame as in footfall: x forward,
 // y left, z up, metres. Every colour comes from the data (the plan pictures').
+// three.js and its OrbitControls addon, inlined in this page's import map,
+// are under the MIT licence, Copyright 2010-2026 three.js authors.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 
