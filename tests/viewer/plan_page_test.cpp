@@ -135,6 +135,23 @@ TEST_F(PlanPage, ALargeMapIsSampledToTheVertexBound) {
   EXPECT_EQ(stride, 5);          // 200 × 100 cells → 40 × 20
   EXPECT_EQ(t["heights"].size(), static_cast<std::size_t>(nx * ny));
   EXPECT_NEAR(t["spacing_m"].get<double>(), 0.1, 1e-9);
+  // Vertex (a, b) is cell (5a, 5b): its height (none in the hole) and reason.
+  const FootholdMap& map = *request_->map;
+  EXPECT_NEAR(t["first_vertex"][0].get<double>(), map.geometry().centre_W(0, 0).x(), 1e-9);
+  int holes = 0;
+  for (int b = 0; b < ny; ++b)
+    for (int a = 0; a < nx; ++a) {
+      const FootholdCell& c = map.cell(5 * a, 5 * b);
+      const json& h = t["heights"][static_cast<std::size_t>(a + b * nx)];
+      EXPECT_EQ(t["reasons"][static_cast<std::size_t>(a + b * nx)], static_cast<int>(c.reason));
+      if (std::isnan(c.height_m)) {
+        EXPECT_TRUE(h.is_null()) << a << ", " << b;
+        ++holes;
+      } else {
+        EXPECT_NEAR(h.get<double>(), c.height_m, 1e-4) << a << ", " << b;
+      }
+    }
+  EXPECT_EQ(holes, 4 * 5);  // of the hole's 20 × 27 cells, columns 80-95 and rows 75-95
 }
 
 TEST_F(PlanPage, ThreeIsInlinedAndNothingIsFetched) {

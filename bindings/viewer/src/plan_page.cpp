@@ -55,8 +55,8 @@ json colours() {
           {"goal", hex(c.goal)}};
 }
 
-// The sampled grid: every `stride`-th cell each way, the smallest stride
-// whose grid has at most max_vertices vertices.
+// The sampled grid: every `stride`-th cell each way from the first, the
+// smallest stride whose grid has at most max_vertices vertices.
 int sampling_stride(const GridGeometry& g, int max_vertices) {
   const auto count = [&](long s) { return ((g.nx + s - 1) / s) * ((g.ny + s - 1) / s); };
   long s = std::max<long>(
@@ -73,8 +73,7 @@ json terrain(const FootholdMap& map, int max_vertices) {
   json heights = json::array(), reasons = json::array();
   for (int b = 0; b < ny; ++b)
     for (int a = 0; a < nx; ++a) {
-      const FootholdCell& c =
-          map.cell(std::min(a * s + s / 2, g.nx - 1), std::min(b * s + s / 2, g.ny - 1));
+      const FootholdCell& c = map.cell(a * s, b * s);
       heights.push_back(number_or_null(c.height_m));
       reasons.push_back(static_cast<int>(c.reason));
     }
@@ -84,10 +83,8 @@ json terrain(const FootholdMap& map, int max_vertices) {
   return {{"nx", nx},
           {"ny", ny},
           {"stride", s},
-          // the first vertex: the centre of the first sampled cell
-          {"first_vertex",
-           {rounded(g.origin_W.x() + (s / 2 + 0.5) * g.cell_m),
-            rounded(g.origin_W.y() + (s / 2 + 0.5) * g.cell_m)}},
+          // vertex (a, b) is the centre of cell (a·stride, b·stride)
+          {"first_vertex", {rounded(g.centre_W(0, 0).x()), rounded(g.centre_W(0, 0).y())}},
           {"spacing_m", rounded(s * g.cell_m)},
           {"map_cells", {g.nx, g.ny}},
           {"map_cell_m", g.cell_m},
