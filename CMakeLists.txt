@@ -18,6 +18,7 @@ find_package(Doxygen QUIET)
 option(FOOTFALL_BUILD_REFERENCE
        "Build the API reference (doxygen, warnings as errors) and test it (api_reference)"
        ${DOXYGEN_FOUND})
+option(FOOTFALL_TEST_BROWSER "Open a 3-D plan page in headless Chromium (tests/viewer)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
