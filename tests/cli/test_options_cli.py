@@ -77,14 +77,16 @@ def test_the_scorer_comparison_runs_the_scorers_suite(tmp_path):
     r = run("plan", "--preset", "scorers", "--pairs", "1", "--steps", "10", "--lookahead", "0",
             "--quiet", "--json", str(out))
     assert r.returncode == 0, r.stderr
-    assert "| kind | difficulty | learned | hand | zero | random |" in r.stdout
+    suite = json.load(open(os.path.join(os.environ["FOOTFALL_DATA_DIR"], "suites", "scorers.json")))
+    names = [spec if isinstance(spec, str) else spec["name"] for spec in suite["scorers"]]
+    assert "| kind | difficulty | " + " | ".join(names) + " |" in r.stdout
     assert "10-step budget, lookahead 0; learned = navigation.json" in r.stdout
     data = json.loads(out.read_text())
     assert data["format"] == "footfall.scorer_comparison"
     runs = data["runs"]
     kinds = {run["kind"] for run in runs}
-    assert "stairs_up" in kinds and len(runs) == 4 * len(kinds) * 3  # 3 difficulties
-    assert {run["scorer"] for run in runs} == {"learned", "hand", "zero", "random"}
+    assert "stairs_up" in kinds and len(runs) == len(names) * len(kinds) * 3  # 3 difficulties
+    assert {run["scorer"] for run in runs} == set(names)
     assert all(run["steps"] <= 10 and run["pair"] == 0 for run in runs)
     expect_bad_input(run("plan", "--preset", "scorers", "--weights", str(tmp_path / "none.json")),
                      "none.json")

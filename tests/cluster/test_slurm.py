@@ -26,7 +26,7 @@ from test_terrain_cli import CLI
 DOCS = os.environ.get("FOOTFALL_DOCS",
                       os.path.join(os.path.dirname(__file__), "..", "..", "docs", "benchmarks.md"))
 DAEMONS = ("munged", "slurmctld", "slurmd", "sbatch", "squeue", "scontrol", "scancel", "sinfo")
-PAIRS = 50  # 2 kinds x 50 pairs x 2 scorers = 200 runs: a second or two per shard on 2 cores
+PAIRS = 100  # 2 kinds x 100 pairs x 2 scorers = 400 runs: two seconds or more per shard on 2 cores
 SHARDS = 2
 
 
@@ -190,6 +190,17 @@ def shard_process(shard):
     return None
 
 
+def catches_sigterm(pid):
+    """True once the process has a handler for SIGTERM (its SigCgt mask, /proc/PID/status)."""
+    try:
+        for line in open("/proc/%d/status" % pid):
+            if line.startswith("SigCgt:"):
+                return bool(int(line.split()[1], 16) >> (signal.SIGTERM - 1) & 1)
+    except OSError:
+        pass
+    return False
+
+
 def task_state(cluster, task):
     return cluster.run("squeue", "-h", "-j", task, "-o", "%T %r", check=False).stdout.strip()
 
@@ -211,9 +222,11 @@ def test_the_documented_job_array_survives_a_requeue_and_merges_to_a_one_process
     jid = r.stdout.split()[-1]
     first = "%s_1" % jid
 
-    # Requeue the first task while its bench runs, once it has had time to finish some runs.
-    pid = wait_for("the first task's footfall bench", lambda: shard_process("1/%d" % SHARDS), 60, 0.02)
-    time.sleep(0.3)
+    # Requeue the first task while its bench runs: as soon as it catches
+    # SIGTERM (before that the signal would kill it outright), long before it
+    # can finish its 200 runs.
+    pid = wait_for("the first task's footfall bench", lambda: shard_process("1/%d" % SHARDS), 60, 0.01)
+    wait_for("the first task's bench to catch SIGTERM", lambda: catches_sigterm(pid), 30, 0.01)
     assert os.path.exists("/proc/%d" % pid), "the first shard finished before it could be requeued"
     cluster.run("scontrol", "requeue", first)
 
