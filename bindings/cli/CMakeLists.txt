@@ -21,7 +21,7 @@ add_executable(footfall
   walk_command.cpp
 )
 target_link_libraries(footfall PRIVATE footfall::core footfall::terrain footfall::planners
-                      footfall::bench footfall::experiments
+                      footfall::bench footfall::experiments footfall::viewer
                       nlohmann_json::nlohmann_json CLI11::CLI11 footfall_warnings)
 set_target_properties(footfall PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 # Where `footfall plan --scorer learned` finds data/weights when neither

@@ -18,6 +18,7 @@
 #include "footfall/planners/plan_drawing.hpp"
 #include "footfall/planners/plan_io.hpp"
 #include "footfall/terrain/terrain.hpp"
+#include "footfall/viewer/plan_page.hpp"
 #include "model_options.hpp"
 #include "scorer_comparison.hpp"
 
@@ -100,6 +101,10 @@ Args plan_args() {
        "title with the status and cause",
        ""},
       {"svg", "FILE", "the same picture as SVG (vector; may be given with --png)", ""},
+      {"html", "FILE",
+       "a 3-D view of the plan here: one self-contained page (terrain mesh, footsteps by leg, "
+       "support triangles, COM track, body path; orbit with the mouse; docs/pictures.md)",
+       ""},
   };
   for (auto& s : sample_option_specs()) specs.push_back(s);
   return Args("footfall plan --terrain F --start X,Y,YAW --goal X,Y [options] --out plan.json",
@@ -148,7 +153,7 @@ int plan_command(std::span<char* const> argv) {
   q.body_path.planner = planners::body_path_planner_from_string(a.str("body-planner"));
   q.search = planners::footstep_search_from_string(a.str("search"));
   q.seed = a.seed("seed");
-  for (const char* o : {"out", "png", "svg"})  // before planning, not after
+  for (const char* o : {"out", "png", "svg", "html"})  // before planning, not after
     if (a.given(o)) io::check_output_file(a.str(o), std::string("option '--") + o + "'");
   const ScorerKind scorer = scorer_kind_from_string(a.str("scorer"));
   std::shared_ptr<const WeightsFile> weights;
@@ -176,6 +181,7 @@ int plan_command(std::span<char* const> argv) {
     planners::write_plan_picture(a.str("png"), planners::PictureFormat::kPng, q, plan);
   if (a.given("svg"))
     planners::write_plan_picture(a.str("svg"), planners::PictureFormat::kSvg, q, plan);
+  if (a.given("html")) viewer::write_plan_page(a.str("html"), q, plan);
   return 0;
 }
 

@@ -69,7 +69,7 @@ void plan_footsteps(const PlanRequest& q, const std::vector<Eigen::Vector2d>& pa
     fail(r, PlanStatus::kFell, FailureCause::kUnstableStart, "the start stance is not stable");
     return;
   }
-  const HandTunedScorer hand(q.robot);
+  const HandTunedScorer hand(q.robot);  // hand-simple, as plan_to_json names it
   const Scorer& scorer = q.scorer ? *q.scorer : hand;
   switch (q.search) {
     case FootstepSearchKind::kGreedy:

@@ -248,7 +248,10 @@ def test_plan_writes_ihmc_steps_and_a_footstep_csv(tmp_path):
     assert run(*common, "--out", plan).returncode == 0
     r = run(*common, "--out", ihmc, "--format", "ihmc", "--shift-time", "0.3", "--swing-time", "0.5")
     assert r.returncode == 0, r.stderr
-    assert run(*common, "--out", table, "--format", "csv").returncode == 0
+    page = tmp_path / "plan.html"
+    assert run(*common, "--out", table, "--format", "csv", "--html", page).returncode == 0
+    html = page.read_text()
+    assert html.lstrip().lower().startswith("<!doctype html") and "http://" not in html
     footsteps = json.loads(plan.read_text())["footsteps"]
     steps = json.loads(ihmc.read_text())[
         "controller_msgs::msg::dds_::QuadrupedTimedStepListMessage_"]["quadruped_step_list"]

@@ -30,28 +30,28 @@ std::shared_ptr<const FootholdMap> load_map(const TerrainCase& t, double cell_m)
 /// Which run a picture shows; the picture's title adds the status and cause.
 std::string picture_label(const RunRow& r) { return r.terrain + " " + r.scorer; }
 
-/// One scorer per spec; the hand-tuned one depends on the robot, so it is
-/// built per terrain (null here).
+/// The learned scorers, one per spec, each holding its weights (loaded once);
+/// null for the others, which are tuned for a robot and so are built per
+/// terrain (Terrains::scorers).
 std::vector<std::shared_ptr<const Scorer>> make_scorers(const Suite& s) {
   std::vector<std::shared_ptr<const Scorer>> scorers;
   for (const ScorerSpec& spec : s.scorers)
     scorers.push_back(
-        spec.kind == ScorerKind::kHand
-            ? nullptr
-            : make_scorer(spec.kind,
-                          spec.kind == ScorerKind::kLearned
-                              ? std::make_shared<const WeightsFile>(load_weights(spec.weights_path))
-                              : nullptr,
-                          RobotModel{}));
+        spec.kind == ScorerKind::kLearned
+            ? make_scorer(spec.kind,
+                          std::make_shared<const WeightsFile>(load_weights(spec.weights_path)),
+                          RobotModel{})
+            : nullptr);
   return scorers;
 }
 
 /// The terrains a shard needs, each read and sampled once, with its robot
-/// and hand-tuned scorer; null maps for the others (or after a stop).
+/// and the scorers tuned for that robot (null for the learned ones); null
+/// maps for the others (or after a stop).
 struct Terrains {
   std::vector<std::shared_ptr<const FootholdMap>> maps;
   std::vector<RobotModel> robots;
-  std::vector<std::shared_ptr<const Scorer>> hand;
+  std::vector<std::vector<std::shared_ptr<const Scorer>>> scorers;  ///< [terrain][scorer spec]
 };
 
 Terrains load_terrains(const Suite& s, const std::vector<Run>& runs, int threads,
@@ -63,12 +63,15 @@ Terrains load_terrains(const Suite& s, const std::vector<Run>& runs, int threads
     if (needed[t]) to_load.push_back(t);
   Terrains terrains{std::vector<std::shared_ptr<const FootholdMap>>(s.terrains.size()),
                     std::vector<RobotModel>(s.terrains.size()),
-                    std::vector<std::shared_ptr<const Scorer>>(s.terrains.size())};
+                    std::vector<std::vector<std::shared_ptr<const Scorer>>>(s.terrains.size())};
   parallel_for(to_load.size(), threads, [&](std::size_t i) {
     if (stopped()) return;
     const std::size_t t = to_load[i];
     terrains.robots[t] = robot_preset(s.terrains[t].robot);
-    terrains.hand[t] = make_scorer(ScorerKind::kHand, nullptr, terrains.robots[t]);
+    for (const ScorerSpec& spec : s.scorers)
+      terrains.scorers[t].push_back(spec.kind == ScorerKind::kLearned
+                                        ? nullptr
+                                        : make_scorer(spec.kind, nullptr, terrains.robots[t]));
     try {
       terrains.maps[t] = load_map(s.terrains[t], terrains.robots[t].grid_cell_m);
     } catch (const Error& e) {
@@ -87,7 +90,7 @@ planners::PlanRequest request_of(const Suite& s, const Run& r, const Terrains& t
   q.goal = t.pairs[r.pair].goal;
   q.goal_tolerance_m = s.goal_tolerance_m;
   q.robot = terrains.robots[r.terrain];
-  q.scorer = scorers[r.scorer] ? scorers[r.scorer] : terrains.hand[r.terrain];
+  q.scorer = scorers[r.scorer] ? scorers[r.scorer] : terrains.scorers[r.terrain][r.scorer];
   q.com_rule = s.com_rules[r.com];
   q.grid = s.grid;
   q.max_steps = s.max_steps;

@@ -67,7 +67,7 @@ struct PlanRequest {
   Eigen::Vector3d start{Eigen::Vector3d::Zero()};  ///< x, y [m], yaw [rad]
   Eigen::Vector2d goal{Eigen::Vector2d::Zero()};   ///< x, y [m]
   double goal_tolerance_m{0.15};
-  std::shared_ptr<const Scorer> scorer{};  ///< null: the hand-tuned scorer
+  std::shared_ptr<const Scorer> scorer{};  ///< null: `hand-simple`, the hand-tuned cost without terrain terms
   RobotModel robot{};
   ComRule com_rule{ComRule::kIncentre};
   std::string grid{"nav144"};  ///< action grid preset (its cell is the robot's)
