@@ -176,16 +176,18 @@ def cluster(tmp_path):
         c.stop()
 
 
-def shard_process(shard):
-    """The pid of the `footfall bench ... --shard K/N` process, if one runs."""
+def shard_process(shard, folder):
+    """The pid of the `footfall bench ... --shard K/N` process running in
+    `folder` (the job's), if one runs: other tests may run shards too."""
     for pid in os.listdir("/proc"):
         if not pid.isdigit():
             continue
         try:
             args = open("/proc/%s/cmdline" % pid, "rb").read().split(b"\0")
+            cwd = os.readlink("/proc/%s/cwd" % pid)
         except OSError:
             continue
-        if b"bench" in args and shard.encode() in args:
+        if b"bench" in args and shard.encode() in args and cwd == str(folder):
             return int(pid)
     return None
 
@@ -225,7 +227,8 @@ def test_the_documented_job_array_survives_a_requeue_and_merges_to_a_one_process
     # Requeue the first task while its bench runs: as soon as it catches
     # SIGTERM (before that the signal would kill it outright), long before it
     # can finish its 200 runs.
-    pid = wait_for("the first task's footfall bench", lambda: shard_process("1/%d" % SHARDS), 60, 0.01)
+    pid = wait_for("the first task's footfall bench",
+                   lambda: shard_process("1/%d" % SHARDS, work.resolve()), 60, 0.01)
     wait_for("the first task's bench to catch SIGTERM", lambda: catches_sigterm(pid), 30, 0.01)
     assert os.path.exists("/proc/%d" % pid), "the first shard finished before it could be requeued"
     cluster.run("scontrol", "requeue", first)
