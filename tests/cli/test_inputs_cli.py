@@ -12,21 +12,11 @@ import time
 
 import pytest
 
-CLI = os.environ.get("FOOTFALL_CLI", "footfall")
+from cli_support import CLI, expect_bad_input, run  # noqa: F401
+
 DATA = os.environ.get("FOOTFALL_DATA_DIR", os.path.join(os.path.dirname(__file__), "../../data"))
 FLAT = os.path.join(DATA, "terrains/generated/flat_d03.bt")
 STAIRS = os.path.join(DATA, "terrains/generated/stairs_up_d03.bt")
-
-
-def run(*args, cwd=None):
-    return subprocess.run([CLI, *args], capture_output=True, text=True, cwd=cwd, timeout=600)
-
-
-def expect_bad_input(result, *needles):
-    assert result.returncode == 2, (result.returncode, result.stdout, result.stderr)
-    assert result.stderr.startswith("footfall: error: "), result.stderr
-    for needle in needles:
-        assert needle in result.stderr, (needle, result.stderr)
 
 
 def fnv1a64(path):

@@ -8,18 +8,7 @@ import subprocess
 
 import pytest
 
-CLI = os.environ.get("FOOTFALL_CLI", "footfall")
-
-
-def run(*args, cwd=None):
-    return subprocess.run([CLI, *args], capture_output=True, text=True, cwd=cwd, timeout=600)
-
-
-def expect_bad_input(result, *needles):
-    assert result.returncode == 2, (result.returncode, result.stdout, result.stderr)
-    assert result.stderr.startswith("footfall: error: "), result.stderr
-    for needle in needles:
-        assert needle in result.stderr, (needle, result.stderr)
+from cli_support import CLI, expect_bad_input, run  # noqa: F401
 
 
 @pytest.mark.parametrize("args, needles", [

@@ -8,22 +8,12 @@ import zlib
 
 import pytest
 
-CLI = os.environ.get("FOOTFALL_CLI", "footfall")
+from cli_support import CLI, expect_bad_input, run  # noqa: F401
+
 DATA = os.environ.get("FOOTFALL_DATA_DIR", "data")
 KINDS = ["flat", "slope", "rough", "stairs_up", "stairs_down", "stepping_stones", "gaps",
          "blocks", "pyramid", "risers", "platforms", "cinder_blocks", "corridor", "wall",
          "wide_gap"]
-
-
-def run(*args):
-    return subprocess.run([CLI, *map(str, args)], capture_output=True, text=True, timeout=600)
-
-
-def expect_bad_input(result, *needles):
-    assert result.returncode == 2, (result.returncode, result.stdout, result.stderr)
-    assert result.stderr.startswith("footfall: error: "), result.stderr
-    for needle in needles:
-        assert needle in result.stderr, (needle, result.stderr)
 
 
 def png_size(path):
