@@ -16,17 +16,11 @@ endif()
 # second round of tracker issue 18, item 3). Empty this list, not the test.
 set(FOOTFALL_REFERENCE_PENDING
     lib/include/footfall/learning/report_experiment.hpp
-    lib/include/footfall/learning/scorer.hpp
     lib/include/footfall/learning/step_model.hpp
     lib/include/footfall/learning/trainer.hpp
     lib/include/footfall/learning/weights_io.hpp
-    lib/include/footfall/model/leg_kinematics.hpp
     planners/include/footfall/planners/body_feasibility.hpp
-    planners/include/footfall/planners/body_path.hpp
-    planners/include/footfall/planners/footstep_planner.hpp
     planners/include/footfall/planners/plan_drawing.hpp
-    planners/include/footfall/planners/plan_request.hpp
-    terrain/include
     benchmarks/suite/include)
 list(TRANSFORM FOOTFALL_REFERENCE_PENDING PREPEND ${PROJECT_SOURCE_DIR}/)
 

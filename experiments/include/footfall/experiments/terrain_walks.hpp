@@ -23,24 +23,26 @@ inline constexpr int kTerrainWalkMinSteps = 50;
 /// the walk ended. (A walk may still fall later; the table counts those too.)
 [[nodiscard]] bool passes_terrain_walk(const WalkResult& walk);
 
+/// The settings of run_terrain_walks().
 struct TerrainWalkOptions {
-  std::vector<double> difficulties{0.3, 0.6, 1.0};
-  int seeds{3};  ///< per (kind, difficulty): first_seed, first_seed + 1, …
-  std::uint64_t first_seed{1};
+  std::vector<double> difficulties{0.3, 0.6,
+                                   1.0};  ///< each in [0, 1]; 0 is the kind at its mildest
+  int seeds{3};                 ///< per (kind, difficulty): first_seed, first_seed + 1, …
+  std::uint64_t first_seed{1};  ///< the first terrain seed, also the case's training and walk seed
   TrainOptions train{terrain_training()};  ///< seed and step cap are set per case
   int step_cap{300};                       ///< training episodes and walks
-  int threads{2};
+  int threads{2};                          ///< cases run at once; the results do not depend on it
 };
 
 /// One (kind, difficulty, seed): its training and the three walks.
 struct TerrainWalkCase {
-  terrain::TerrainKind kind{terrain::TerrainKind::kFlat};
-  double difficulty{0.0};
-  std::uint64_t seed{1};
-  bool diverged{false};  ///< the training's weights left the finite range
-  WalkResult learned;    ///< with the value learned on this terrain
-  WalkResult zero;       ///< W = 0: the reward alone
-  WalkResult hand;       ///< the hand-tuned scorer
+  terrain::TerrainKind kind{terrain::TerrainKind::kFlat};  ///< the generated terrain's kind
+  double difficulty{0.0};  ///< the generator's difficulty, in [0, 1]
+  std::uint64_t seed{1};   ///< the terrain's, the training's and the walks' seed
+  bool diverged{false};    ///< the training's weights left the finite range
+  WalkResult learned;      ///< with the value learned on this terrain
+  WalkResult zero;         ///< W = 0: the reward alone
+  WalkResult hand;         ///< the hand-tuned scorer
 };
 
 /// Every curriculum kind × difficulty × seed, in that order (the seeds of one

@@ -26,6 +26,7 @@ enum class ScorerKind : std::uint8_t {
   kRandom,      ///< every feasible action alike: the seeded tie-break picks
   kHandSimple,  ///< the hand-tuned cost without terrain terms (footfall's first `hand`)
 };
+/// The kind's name, as on the command line ("hand-simple").
 std::string_view to_string(ScorerKind kind);
 /// @throws Error "unknown scorer '<name>' (expected …)", listing every name.
 ScorerKind scorer_kind_from_string(std::string_view name);
@@ -42,7 +43,10 @@ class Scorer {
   std::string_view name() const { return do_name(); }
 
  protected:
+  /// What score() returns: the subclass's ranking of `t` from `from`,
+  /// higher is better; only the order among one state's actions matters.
   virtual double do_score(const State& from, const Transition& t) const = 0;
+  /// What name() returns: one of scorer_kind_names().
   virtual std::string_view do_name() const = 0;
 };
 
@@ -51,6 +55,7 @@ enum class PolicyTarget : std::uint8_t {
   kAfterstate,  ///< "afterstate": argmax r(s,a) + γ·V̂(s') (terminal V̂ = 0)
   kValueOnly,   ///< "value-only": the report's argmax V̂(s')
 };
+/// The target's name, as in weights files ("afterstate").
 std::string_view to_string(PolicyTarget target);
 /// @throws Error naming the unknown target.
 PolicyTarget policy_target_from_string(std::string_view name);

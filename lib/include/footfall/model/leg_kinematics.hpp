@@ -36,7 +36,12 @@ std::optional<JointAngles> leg_inverse(const RobotModel& robot, const Eigen::Vec
 /// leg_inverse except within ~1e-9 of a limit.
 class LegReach {
  public:
+  /// Precomputes the robot's reach and the joint limits' tangents and
+  /// directions; keeps a copy of `robot` for the cases it hands to leg_inverse.
   explicit LegReach(const RobotModel& robot);
+  /// Whether `p_HF` (foot from hip, body axes [m]) is within the leg's length
+  /// and its angles within the limits, by tangents and dot products only; the
+  /// fast test, exact except within ~1e-9 of a limit (see solvable()).
   bool reachable(const Eigen::Vector3d& p_HF) const;
   /// Exactly `leg_inverse(robot, p_HF).has_value()`, without trigonometry
   /// except within 1e-10 rad of a limit (there, and for joint limits whose

@@ -21,6 +21,7 @@ enum class BodyPathPlanner : std::uint8_t {
   kBitStar,     ///< "bit_star": optimizes path length for optimize_time_s
   kPrmStar,  ///< "prm_star": optimizes path length for optimize_time_s (R² only: refused in SE(2))
 };
+/// The planner's name, as in the enumerators' comments and plan files.
 std::string_view to_string(BodyPathPlanner planner);
 /// @throws Error for an unknown name.
 BodyPathPlanner body_path_planner_from_string(std::string_view name);
@@ -28,6 +29,8 @@ BodyPathPlanner body_path_planner_from_string(std::string_view name);
 /// How the body path is found. FootstepPlanner plans it in SE(2) over the
 /// body feasibility map (docs/body-feasibility.md, "The body path").
 struct BodyPathOptions {
+  /// Which OMPL planner; RRT-Connect, as it stops at its first path and is
+  /// reproducible (see BodyPathPrior).
   BodyPathPlanner planner{BodyPathPlanner::kRrtConnect};
   /// Termination-condition checks (about one per planner iteration): the
   /// deterministic budget.
@@ -36,7 +39,7 @@ struct BodyPathOptions {
   /// An optimizing planner runs this long (at most max_time_s) and keeps its
   /// shortest path; RRT-Connect stops at its first [s].
   double optimize_time_s{0.05};
-  double goal_clearance_m{0.0};
+  double goal_clearance_m{0.0};  ///< not read by the planners: kept for source compatibility [m]
   /// SE(2) objective: a path costs its length plus cost_weight × the integral
   /// of (feasibility cost − 1) along it, so 0 is the shortest standable path.
   double cost_weight{1.0};
@@ -52,15 +55,15 @@ struct BodyPathOptions {
 
 /// The outcome of a body-path query.
 struct BodyPath {
-  bool found{false};
-  std::string message;
+  bool found{false};                    ///< a path from start to goal; `points` is empty otherwise
+  std::string message;                  ///< how it was found (planner, iterations) or why not
   std::vector<Eigen::Vector2d> points;  ///< start … goal, simplified
   /// The SE(2) path (x, y [m], yaw [rad]) behind `points`, where planned in
   /// SE(2); `points` are its positions with straight runs merged.
   std::vector<Eigen::Vector3d> poses;
-  double cost{0.0};  ///< objective of the SE(2) path (length + weighted cost) [m]
-  double seconds{0.0};
-  int iterations{0};
+  double cost{0.0};     ///< objective of the SE(2) path (length + weighted cost) [m]
+  double seconds{0.0};  ///< wall-clock time of the query [s]
+  int iterations{0};    ///< OMPL termination checks spent; 0 for a direct turn
 };
 
 /// The body path from OMPL. The default planner, RRT-Connect, runs with a
@@ -83,6 +86,7 @@ class BodyPathPrior {
   /// tangent), for callers holding only a grid.
   [[nodiscard]] BodyPath plan(const TraversabilityGrid& grid, const Eigen::Vector2d& start,
                               const Eigen::Vector2d& goal, std::uint64_t seed) const;
+  /// The validated options the prior was built with.
   const BodyPathOptions& options() const { return options_; }
 
  private:

@@ -20,6 +20,9 @@ namespace footfall::planners {
 /// request; it returns kInvalidRequest with a message.
 class FootstepPlanner {
  public:
+  /// The body path over the body feasibility map, then the footsteps along
+  /// it; PlanResult::status says how it ended and PlanResult::message why.
+  /// The same request (seed included) gives the same plan.
   [[nodiscard]] PlanResult plan(const PlanRequest& request) const;
 };
 

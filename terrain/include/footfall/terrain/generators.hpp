@@ -24,6 +24,8 @@
 
 namespace footfall::terrain {
 
+/// The generated terrains; each name is what to_string() and
+/// terrain_kind_from_string() use (suites, the CLI's `--kind`).
 enum class TerrainKind : std::uint8_t {
   kFlat,            ///< "flat"
   kSlope,           ///< "slope": a ramp up, a plateau, a ramp down
@@ -41,6 +43,7 @@ enum class TerrainKind : std::uint8_t {
   kWall,            ///< "wall": one riser across the whole width
   kWideGap,         ///< "wide_gap": one gap across the whole width
 };
+/// The kind's name, as in the enumerators' comments ("stairs_up").
 [[nodiscard]] std::string_view to_string(TerrainKind kind);
 /// @throws Error naming the unknown kind and the known ones.
 [[nodiscard]] TerrainKind terrain_kind_from_string(std::string_view name);
@@ -52,9 +55,10 @@ enum class TerrainKind : std::uint8_t {
 
 /// What to generate.
 struct GeneratorOptions {
-  TerrainKind kind{TerrainKind::kFlat};
-  double difficulty{0.3};  ///< 0 = easiest, 1 = hardest
-  std::uint64_t seed{1};
+  TerrainKind kind{TerrainKind::kFlat};  ///< what feature to lay out after the start pad
+  double difficulty{0.3};                ///< 0 = easiest, 1 = hardest
+  std::uint64_t seed{
+      1};  ///< the random kinds' draw; mixed with the kind, so kinds differ at one seed
   double length_m{6.0};     ///< along x
   double width_m{2.0};      ///< along y, centred on y = 0
   double cell_m{0.02};      ///< grid cell and octree resolution
@@ -85,6 +89,8 @@ struct KindParameters {
   int layers{0};              ///< cinder blocks: most layers stacked
   double corridor_m{0.0};     ///< corridor: free width
 };
+/// The kind's parameters at `difficulty` (0 … 1), every length multiplied
+/// by `scale`; those the kind does not use stay 0.
 [[nodiscard]] KindParameters kind_parameters(TerrainKind kind, double difficulty,
                                              double scale = 1.0);
 /// The same with the options' overrides (step_height_m, gap_m, corridor_width_m) applied.

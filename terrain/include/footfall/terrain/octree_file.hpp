@@ -11,11 +11,13 @@ namespace footfall::terrain {
 
 /// What an octree file holds.
 struct OctreeInfo {
-  double resolution_m{0.0};
-  std::size_t leaf_count{0};
-  std::size_t occupied_leaf_count{0};
-  Eigen::Vector3d min_W{Eigen::Vector3d::Zero()};  ///< bounding box of the tree [m]
-  Eigen::Vector3d max_W{Eigen::Vector3d::Zero()};
+  double resolution_m{0.0};            ///< edge of the smallest voxel [m]
+  std::size_t leaf_count{0};           ///< leaves, free and occupied
+  std::size_t occupied_leaf_count{0};  ///< leaves that are occupied
+  Eigen::Vector3d min_W{
+      Eigen::Vector3d::Zero()};  ///< bounding box's lower corner [m]; 0 for an empty tree
+  Eigen::Vector3d max_W{
+      Eigen::Vector3d::Zero()};  ///< bounding box's upper corner [m]; 0 for an empty tree
 };
 
 /// Reads a binary (.bt) or full (.ot) OctoMap file and summarises it.

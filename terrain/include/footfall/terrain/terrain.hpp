@@ -19,12 +19,15 @@ namespace footfall::terrain {
 /// refused by Terrain::load before OctoMap builds its tree (a 1e-9 m
 /// resolution would make sampling take days, 1e300 m overflows the bounds).
 inline constexpr double kMinResolutionM = 1e-3;
+/// The coarsest octree resolution footfall reads [m] (see kMinResolutionM).
 inline constexpr double kMaxResolutionM = 100.0;
 
 /// The most grid columns Terrain::heights() samples (≈ 16.8 M, a 40 m
 /// square at 1 cm), and the most leaf-to-column spans it collects (4 per
 /// column): both are checked before the work grows past them.
 inline constexpr std::size_t kMaxSampleColumns = std::size_t{1} << 24;
+/// The most leaf-to-column spans Terrain::heights() collects: 4 per column
+/// of kMaxSampleColumns.
 inline constexpr std::size_t kMaxSampleSpans = 4 * kMaxSampleColumns;
 
 /// How a height grid becomes voxels.
@@ -47,7 +50,9 @@ struct SampleOptions {
   double max_surface_z_m{std::numeric_limits<double>::infinity()};
   /// Optional x–y window (min, max) to sample; empty (min > max) = the whole tree.
   Eigen::Vector2d min_W{1.0, 1.0};
-  Eigen::Vector2d max_W{0.0, 0.0};
+  Eigen::Vector2d max_W{0.0, 0.0};  ///< the window's upper corner [m]; see min_W
+  /// How sample() turns the heights into footholds; a height_resolution_m of
+  /// 0 takes the octree's resolution, which the heights are quantised to.
   FootholdOptions foothold{};
 
   /// @throws Error naming the field that is invalid.
@@ -59,7 +64,9 @@ class Terrain {
  public:
   Terrain();
   ~Terrain();
+  /// Takes the other's octree; the moved-from Terrain is left empty.
   Terrain(Terrain&&) noexcept;
+  /// Takes the other's octree; the moved-from Terrain is left empty.
   Terrain& operator=(Terrain&&) noexcept;
   Terrain(const Terrain&) = delete;
   Terrain& operator=(const Terrain&) = delete;
@@ -87,6 +94,7 @@ class Terrain {
 
   /// Resolution, leaf counts and bounds.
   [[nodiscard]] OctreeInfo info() const;
+  /// Edge of the smallest voxel [m].
   [[nodiscard]] double resolution_m() const;
 
   /// The top walkable surface of each column (NaN where there is none), on
