@@ -20,11 +20,11 @@ enum class StrategyScorer : std::uint8_t { kLearned, kZero, kHand };
 
 /// One row of the table.
 struct Strategy {
-  std::string name;         ///< short key ("a", "b", ..., "zero-fixed")
-  std::string description;  ///< what the row changes
-  StrategyScorer scorer{StrategyScorer::kLearned};
-  ComRule com_rule{ComRule::kFixed};
-  TrainOptions train{};  ///< used by learned rows; seed set per run
+  std::string name;                                 ///< short key ("a", "b", ..., "zero-fixed")
+  std::string description;                          ///< what the row changes
+  StrategyScorer scorer{StrategyScorer::kLearned};  ///< what ranks the actions
+  ComRule com_rule{ComRule::kFixed};                ///< the COM rule; `fixed` is the report's
+  TrainOptions train{};                             ///< used by learned rows; seed set per run
 };
 
 /// The rows, each changing one thing from its neighbour: (a) the report's own
@@ -39,24 +39,26 @@ std::vector<Strategy> report_strategies();
 /// learned scorer (correct update, scaled seed35), for comparing the rules.
 std::vector<Strategy> com_rule_strategies();
 
+/// The settings of run_report_experiment(); each must be ≥ 1 (trajectories ≥ 0).
 struct ReportOptions {
-  int seeds{5};
-  std::uint64_t first_seed{1};
-  int trajectories{100};
-  int step_cap{1000};  ///< greedy walks (and training episodes) stop here
-  int threads{2};
+  int seeds{5};                 ///< runs per strategy: first_seed, first_seed + 1, …
+  std::uint64_t first_seed{1};  ///< the first run's training and walk seed
+  int trajectories{100};        ///< training episodes of a learned row (the report's 100)
+  int step_cap{1000};           ///< greedy walks (and training episodes) stop here
+  int threads{2};               ///< runs at once; the results do not depend on it
 };
 
+/// One row of the table: a strategy's walks over every seed, summarised.
 struct StrategyResult {
-  Strategy strategy;
-  std::vector<std::uint64_t> seeds;
-  std::vector<WalkResult> walks;  ///< one greedy walk per seed (no track)
-  int max_steps{0};
-  double mean_steps{0.0};
-  int capped{0};              ///< walks that reached the step cap
-  double min_margin_m{0.0};   ///< smallest margin over every walk
-  double mean_margin_m{0.0};  ///< mean over walks of each walk\'s mean margin
-  int diverged{0};            ///< training runs whose weights left the finite range
+  Strategy strategy;                 ///< the row
+  std::vector<std::uint64_t> seeds;  ///< the seeds run, in order
+  std::vector<WalkResult> walks;     ///< one greedy walk per seed (no track)
+  int max_steps{0};                  ///< most stable steps of any walk
+  double mean_steps{0.0};            ///< stable steps per walk, averaged over the seeds
+  int capped{0};                     ///< walks that reached the step cap
+  double min_margin_m{0.0};          ///< smallest margin over every walk
+  double mean_margin_m{0.0};         ///< mean over walks of each walk\'s mean margin
+  int diverged{0};                   ///< training runs whose weights left the finite range
 };
 
 /// Runs every (strategy, seed) pair on `threads` threads; the results do not

@@ -20,12 +20,14 @@ namespace footfall {
 
 /// Everything that defines the walk's dynamics.
 struct StepModelConfig {
-  RobotModel robot{};
-  ActionGrid grid{};
+  RobotModel robot{};  ///< the legs and body; the default is the "small" preset
+  ActionGrid grid{};   ///< the swing foot's candidate targets, one action each
+  /// Where the COM moves in each support triangle; the incentre keeps it
+  /// furthest from every edge.
   ComRule com_rule{ComRule::kIncentre};
-  ComRuleOptions com{};
+  ComRuleOptions com{};    ///< the `fixed` rule's shift
   RefineOptions refine{};  ///< the `refine` rule's problem and solver settings
-  RewardOptions reward{};
+  RewardOptions reward{};  ///< the step reward; the defaults are the report's
   /// The crawl 1-4-2-3 is cyclic; it starts at a hind leg (LH, then LF, RH,
   /// RF) so that a forward COM shift, as the `fixed` rule makes, starts inside
   /// the first support triangle. Starting at LF puts a forward-shifted COM
@@ -46,7 +48,7 @@ struct StepModelConfig {
   /// Off by default: the report's model (and its reproduction) has no such
   /// check; the footstep planner turns it on.
   bool keep_feet_on_their_side{false};
-  double min_side_fraction{0.25};
+  double min_side_fraction{0.25};  ///< see keep_feet_on_their_side, in [0, 1)
   /// Fill State::q, the joint angles (the seed35 features read them). False:
   /// each leg's inverse kinematics is only checked for a solution, mostly
   /// without trigonometry, and q is left at zero; every other field of every
@@ -70,18 +72,22 @@ enum class MaskReason : std::uint8_t {
   kStanceOutOfReach,  ///< no COM position along the shift lets every leg reach its foot
   kFeetCrossSides,    ///< a foot would cross to the other side of the body
 };
+/// The number of MaskReason values, for per-reason tables.
 inline constexpr int kMaskReasonCount = 6;
+/// The reason's name, for diagnostics ("step_too_high").
 std::string_view to_string(MaskReason reason);
 
 /// The result of one action.
 struct Transition {
-  State next{};
+  State next{};  ///< the afterstate; not meaningful when outcome is kInfeasible
+  /// step_reward() of the afterstate (its margin, or the fall reward, plus
+  /// the direction terms), plus the progress reward, minus the step cost.
   double reward{0.0};
-  StepOutcome outcome{StepOutcome::kInfeasible};
-  MaskReason masked_by{MaskReason::kNone};  ///< why, when outcome is kInfeasible
+  StepOutcome outcome{StepOutcome::kInfeasible};  ///< stable, fall or masked
+  MaskReason masked_by{MaskReason::kNone};        ///< why, when outcome is kInfeasible
   bool com_fell_back{false};     ///< the rule's target was out of reach; a nearer point was used
   bool refine_fell_back{false};  ///< `refine` kept a warm-start point, not the solver's
-  int action{-1};
+  int action{-1};                ///< the action's index in the grid; −1 for the start
 };
 
 /// How much work a step does for the `refine` rule.
@@ -113,8 +119,11 @@ class StepModel {
     return s.path.arclength_m >= path_.length_m() - config_.goal_tolerance_m;
   }
 
+  /// The configuration the model was built with.
   const StepModelConfig& config() const { return config_; }
+  /// The path the walk follows and the reward's progress is measured along.
   const ReferencePath& path() const { return path_; }
+  /// The number of actions (the grid's targets); actions are 0 … count − 1.
   int action_count() const { return config_.grid.size(); }
 
  private:

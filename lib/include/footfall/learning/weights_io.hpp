@@ -25,13 +25,13 @@ namespace footfall {
 
 /// Everything a weights file holds.
 struct WeightsFile {
-  ValueFunction value;
-  RobotModel robot{};
-  ActionGrid grid{};
-  ComRule com_rule{ComRule::kIncentre};
-  TrainOptions training{};
-  std::int64_t transitions{0};
-  bool diverged{false};
+  ValueFunction value;  ///< the learned weights, with their feature set and scaling
+  RobotModel robot{};   ///< the robot trained on; a planner using the value needs the same
+  ActionGrid grid{};    ///< the action grid trained on
+  ComRule com_rule{ComRule::kIncentre};  ///< the COM rule trained with
+  TrainOptions training{};               ///< the options of the run (its γ and target also score)
+  std::int64_t transitions{0};           ///< TD updates the run made
+  bool diverged{false};  ///< the run stopped on a non-finite weight (see TrainResult::diverged)
   /// The reward the value was learned with ("reward" in the file; files
   /// without it were written before it was recorded and get the defaults).
   RewardOptions reward{};
@@ -43,6 +43,7 @@ LearnedScorer learned_scorer(const WeightsFile& w);
 
 /// The format's name and version, written into every file.
 inline constexpr std::string_view kWeightsFormat = "footfall.weights";
+/// The version of kWeightsFormat written; reading refuses any other.
 inline constexpr int kWeightsVersion = 1;
 
 /// Serialises to JSON text (doubles round-trip exactly).
@@ -61,10 +62,11 @@ void save_weights(const std::string& path, const WeightsFile& w);
 /// The terrain a run trained on: the file as given, its content hash and how
 /// it was sampled into footholds.
 struct RunTerrain {
-  std::string file;
-  std::string hash;  ///< of the file's bytes ("fnv1a64:<16 hex digits>")
-  double cell_m{0.0};
-  double clearance_m{0.0};
+  std::string file;         ///< the terrain file's path, as given on the command line
+  std::string hash;         ///< of the file's bytes ("fnv1a64:<16 hex digits>")
+  double cell_m{0.0};       ///< the foothold grid's cell (SampleOptions::cell_m) [m]
+  double clearance_m{0.0};  ///< SampleOptions::ceiling_clearance_m [m]
+  /// SampleOptions::max_surface_z_m when one was given [m]; none: no limit.
   std::optional<double> max_surface_z_m;
 };
 
@@ -73,8 +75,8 @@ struct RunTerrain {
 /// ground (flat when `terrain` is empty) and the ends of its straight path.
 /// A resume must give the same.
 struct RunInputs {
-  std::string preset{"footfall"};
-  std::optional<RunTerrain> terrain;
+  std::string preset{"footfall"};     ///< the `footfall train --preset` the run was started with
+  std::optional<RunTerrain> terrain;  ///< the terrain trained on; none: flat ground
   Eigen::Vector2d start_W{Eigen::Vector2d::Zero()};  ///< [m]
   Eigen::Vector2d goal_W{Eigen::Vector2d::Zero()};   ///< [m]
 };
@@ -85,11 +87,11 @@ struct RunInputs {
 /// Its `weights` block is a complete weights file (format footfall.weights),
 /// so a checkpoint also loads with load_weights.
 struct Checkpoint {
-  WeightsFile weights;
-  int episodes_done{0};
-  std::vector<int> episode_steps;
-  std::array<std::uint64_t, 4> rng_state{};
-  RunInputs run{};
+  WeightsFile weights;                       ///< the weights so far, and the run's settings
+  int episodes_done{0};                      ///< episodes finished; a resume runs the rest
+  std::vector<int> episode_steps;            ///< stable steps of each finished episode
+  std::array<std::uint64_t, 4> rng_state{};  ///< the exploration RNG's state (Rng::state())
+  RunInputs run{};  ///< what the resume must be given again, checked against it
 };
 /// Written atomically: an interrupted write leaves the previous checkpoint.
 void save_checkpoint(const std::string& path, const Checkpoint& c);
