@@ -15,8 +15,6 @@ endif()
 # Headers not documented yet, left out of the reference until they are (the
 # second round of tracker issue 18, item 3). Empty this list, not the test.
 set(FOOTFALL_REFERENCE_PENDING
-    planners/include/footfall/planners/body_feasibility.hpp
-    planners/include/footfall/planners/plan_drawing.hpp
     benchmarks/suite/include)
 list(TRANSFORM FOOTFALL_REFERENCE_PENDING PREPEND ${PROJECT_SOURCE_DIR}/)
 

@@ -37,9 +37,11 @@ enum class BodyPoseReason : std::uint8_t {
                  ///< even with the body tilted within the limit
   kOffMap,       ///< "off_map": the pose or a leg's whole region is off the map
 };
+/// The reason's name, as in the enumerators' comments and the CLI's output.
 std::string_view to_string(BodyPoseReason reason);
 /// @throws Error for an unknown name.
 BodyPoseReason body_pose_reason_from_string(std::string_view name);
+/// Every reason's name, in enum order.
 std::span<const std::string_view> body_pose_reason_names();
 
 /// How the pose grid is laid out and scored.
@@ -91,10 +93,13 @@ class BodyFeasibilityMap {
                                   const std::optional<Eigen::AlignedBox2d>& roi_W = std::nullopt);
 
   // ---- queries by world pose (nearest cell and yaw bin; off the grid: kOffMap)
+  /// Whether the body can stand centred at (x, y) [m] facing yaw [rad].
   bool standable(double x_m, double y_m, double yaw_rad) const;
-  /// +∞ where not standable.
+  /// The pose's cost, ≥ 1 (1: dense, level footholds); +∞ where not standable.
   double cost(double x_m, double y_m, double yaw_rad) const;
+  /// Why the pose is not standable, or kStandable.
   BodyPoseReason reason(double x_m, double y_m, double yaw_rad) const;
+  /// Whether some yaw bin of the cell under (x, y) [m] is standable.
   bool standable_any_yaw(double x_m, double y_m) const;
 
   /// The standable pose nearest to `pose_W` (x, y [m], yaw [rad]) whose centre
@@ -106,15 +111,20 @@ class BodyFeasibilityMap {
   bool standable_within(const Eigen::Vector2d& p_W, double radius_m) const;
 
   // ---- geometry
+  /// The x–y cells of the pose grid (BodyFeasibilityOptions::cell_m).
   const GridGeometry& geometry() const { return geometry_; }
+  /// Yaw bins per cell (BodyFeasibilityOptions::yaw_bins).
   int yaw_bins() const { return yaw_bins_; }
+  /// Bin `b`'s centre yaw, b·2π/yaw_bins wrapped to (−π, π] [rad].
   double yaw_of_bin(int b) const;
+  /// The bin whose centre is nearest `yaw_rad` (any angle, wrapped).
   int bin_of_yaw(double yaw_rad) const;
   /// The cell (i, j) under (x, y), or nothing off the grid.
   std::optional<Eigen::Vector2i> cell_of(double x_m, double y_m) const;
   double foot_region_half_m() const { return foot_half_m_; }  ///< half-width of a foot's square
   /// Hip-to-foot heights the legs reach anywhere in their region [m]: (min, max).
   Eigen::Vector2d leg_height_range_m() const { return leg_height_m_; }
+  /// The robot's max_step_height_m, the unit of the height cost [m].
   double max_step_height_m() const { return max_step_m_; }
   double yaw_radius_m() const { return yaw_radius_m_; }  ///< metres a pose "costs" per radian
   /// Bytes held: the poses and the support-height grid.
@@ -123,11 +133,15 @@ class BodyFeasibilityMap {
   }
 
   // ---- queries by index (no bounds checks: 0 ≤ i < nx, 0 ≤ j < ny, 0 ≤ b < yaw_bins)
+  /// The flat index of pose (i, j, b) for the *_at queries.
   std::size_t index(int i, int j, int b) const {
     return (static_cast<std::size_t>(j) * geometry_.nx + i) * yaw_bins_ + b;
   }
+  /// reason() of pose `k`.
   BodyPoseReason reason_at(std::size_t k) const { return poses_[k].reason; }
+  /// standable() of pose `k`.
   bool standable_at(std::size_t k) const { return poses_[k].reason == BodyPoseReason::kStandable; }
+  /// cost() of pose `k`.
   double cost_at(std::size_t k) const { return poses_[k].cost; }
   /// Per leg (in kLegs order) the height the foot stands at: the highest
   /// valid foothold in its region [m] (NaN where there is none). Four lookups.

@@ -18,10 +18,12 @@
 
 namespace footfall::planners {
 
+/// The file format of a plan picture.
 enum class PictureFormat : std::uint8_t {
   kPng,  ///< "png": 8-bit RGB, the same bytes for the same inputs
-  kSvg,  ///< "svg": vector, text drawn as outlines; <title> and <desc> hold the words
+  kSvg,  ///< "svg": vector, text drawn as outlines; its `title` and `desc` elements hold the words
 };
+/// The format's name ("png", "svg").
 [[nodiscard]] std::string_view to_string(PictureFormat format);
 /// The format a file name asks for by its extension (.png or .svg, any case).
 /// @throws Error naming the path when the extension is neither.
@@ -35,14 +37,16 @@ enum class PictureFormat : std::uint8_t {
 [[nodiscard]] io::Rgb foothold_reason_colour(FootholdReason reason);
 /// Every colour of the picture that is not a leg's or a reason's.
 struct PictureColours {
-  io::Rgb body_path{255, 255, 255};
-  io::Rgb com_track{0, 0, 0};
-  io::Rgb support_triangle{215, 215, 215};
-  io::Rgb start{255, 255, 255};
-  io::Rgb goal{230, 0, 230};
+  io::Rgb body_path{255, 255, 255};         ///< the body path's line: white
+  io::Rgb com_track{0, 0, 0};               ///< the COM track's line: black
+  io::Rgb support_triangle{215, 215, 215};  ///< the support triangles drawn: light grey
+  io::Rgb start{255, 255, 255};             ///< the start marker (and a requested start's): white
+  io::Rgb goal{230, 0, 230};                ///< the goal and its tolerance circle: magenta
 };
+/// The colours every plan picture uses (footfall.plot reads them too).
 inline constexpr PictureColours kPictureColours{};
 
+/// How a plan picture is laid out.
 struct PlanPictureOptions {
   /// The map's longer side [pixels at 1:1; SVG units]. The picture adds
   /// margins for the title, axes, colour bar and legend.
@@ -59,10 +63,13 @@ struct PlanPictureOptions {
 /// Where the map lies in a plan picture, to annotate or check one: pixels
 /// (SVG units) from the picture's top-left corner, x right, y down.
 struct PlanPictureFrame {
-  int width{0}, height{0};                 ///< the whole picture
-  double map_left{0.0}, map_top{0.0};      ///< the map's top-left corner
-  double map_width{0.0}, map_height{0.0};  ///< the map's size
-  double pixels_per_m{1.0};
+  int width{0};              ///< the whole picture's width
+  int height{0};             ///< the whole picture's height
+  double map_left{0.0};      ///< the map's left edge
+  double map_top{0.0};       ///< the map's top edge
+  double map_width{0.0};     ///< the map's width
+  double map_height{0.0};    ///< the map's height
+  double pixels_per_m{1.0};  ///< the map's scale, the same along x and y [pixels/m]
   Eigen::Vector2d origin_W{Eigen::Vector2d::Zero()};  ///< the map's min corner [m]
 
   /// The picture point of the world point `p_W` (x, y [m]).
