@@ -26,18 +26,19 @@ namespace footfall::bench {
 
 /// The suite facts the outputs need; kept in bench.json so merging needs no terrain.
 struct SuiteInfo {
-  std::string name;
-  std::string path;
-  std::string text;
-  std::vector<ScorerSpec> scorers;
-  std::optional<std::pair<std::string, std::string>> compare;
-  std::vector<ComRule> com_rules;
-  std::vector<std::uint64_t> seeds;
-  int max_steps{0};
-  double max_time_s{0.0};
-  int lookahead_steps{0};
+  std::string name;                                            ///< Suite::name
+  std::string path;                                            ///< Suite::path
+  std::string text;                                            ///< Suite::text
+  std::vector<ScorerSpec> scorers;                             ///< Suite::scorers
+  std::optional<std::pair<std::string, std::string>> compare;  ///< Suite::compare
+  std::vector<ComRule> com_rules;                              ///< Suite::com_rules
+  std::vector<std::uint64_t> seeds;                            ///< Suite::seeds
+  int max_steps{0};                                            ///< Suite::max_steps
+  double max_time_s{0.0};                                      ///< Suite::max_time_s [s]
+  int lookahead_steps{0};                                      ///< Suite::lookahead_steps
+  /// Suite::body_path_planner
   planners::BodyPathPlanner body_path_planner{planners::BodyPathPlanner::kRrtConnect};
-  std::size_t total_runs{0};
+  std::size_t total_runs{0};  ///< Suite::run_count(): every shard's runs
   /// What decides the rows besides the suite's text: (input, FNV-1a 64 hash
   /// of its bytes) for the suite text, each learned scorer's weights file
   /// ("weights file of scorer '<label>'") and each terrain read from a file
@@ -52,6 +53,8 @@ struct SuiteInfo {
 [[nodiscard]] std::span<const std::string_view> csv_columns();
 /// The columns that hold timings (they differ between otherwise equal runs).
 [[nodiscard]] std::span<const std::string_view> timing_columns();
+/// The rows as runs.csv text: the header (csv_columns()), then one line per
+/// row, numbers at a fixed precision per column (2 to 6 decimals).
 [[nodiscard]] std::string runs_csv(const std::vector<RunRow>& rows);
 /// @throws Error naming `what`, the line and the column for a malformed file.
 [[nodiscard]] std::vector<RunRow> parse_runs_csv(const std::string& text, const std::string& what);
@@ -129,15 +132,16 @@ void write_partial_outputs(const std::string& dir, const SuiteInfo& suite,
 
 /// What `footfall bench --resume` finds in its output folder.
 struct ResumeState {
+  /// What the folder holds.
   enum class Kind {
     kNothing,   ///< missing or empty: run from the start
     kPartial,   ///< an interrupted run of this suite and shard
     kComplete,  ///< a finished run of this suite and shard: nothing to do
   };
-  Kind kind{Kind::kNothing};
-  std::vector<RunRow> rows;  ///< kPartial: the runs done
-  std::vector<Picture> pictures;
-  double seconds{0.0};  ///< the wall time spent so far
+  Kind kind{Kind::kNothing};      ///< what was found; nothing until the folder is read
+  std::vector<RunRow> rows;       ///< kPartial: the runs done
+  std::vector<Picture> pictures;  ///< kPartial: the pictures drawn so far
+  double seconds{0.0};            ///< the wall time spent so far
 };
 
 /// Reads `dir` to resume a run of `suite`'s `shard`. @throws Error naming the

@@ -6,8 +6,10 @@
 
 namespace footfall::bench {
 
+/// A confidence interval for a proportion, within [0, 1].
 struct Interval {
-  double low{0.0}, high{0.0};
+  double low{0.0};   ///< the interval's lower end
+  double high{0.0};  ///< the interval's upper end
 };
 
 /// Wilson score interval for `successes` of `n` (95 % by default); [0, 1] for n = 0.

@@ -24,16 +24,17 @@ namespace footfall::bench {
 /// A scorer as the suite names it. `label` is unique in the suite and names
 /// the "planner" in OMPL's log; `type` is learned, hand, zero or random.
 struct ScorerSpec {
-  std::string label;
+  std::string label;                   ///< the scorer's name in the rows, plots and `compare`
   ScorerKind kind{ScorerKind::kHand};  ///< "type" in the suite (the label when not given)
   std::string weights_path;            ///< learned only; resolved against the suite's folder
   /// This scorer's footstep search, when not the suite's.
   std::optional<planners::FootstepSearchKind> search{};
 };
 
+/// One start–goal pair of a terrain: a PlanRequest's start and goal.
 struct StartGoal {
   Eigen::Vector3d start{Eigen::Vector3d::Zero()};  ///< x, y [m], yaw [rad]
-  Eigen::Vector2d goal{Eigen::Vector2d::Zero()};
+  Eigen::Vector2d goal{Eigen::Vector2d::Zero()};   ///< x, y [m]
 };
 
 /// One terrain of the suite with its start–goal pairs.
@@ -43,29 +44,32 @@ struct TerrainCase {
   double difficulty{std::numeric_limits<double>::quiet_NaN()};  ///< NaN for real terrain
   std::optional<terrain::GeneratorOptions> generator;           ///< generated, or …
   std::string file;                                             ///< … read from this file
+  /// How the terrain becomes footholds; a cell_m of 0 takes the robot's grid cell.
   terrain::SampleOptions sample{};
-  std::string robot{"small"};
+  std::string robot{"small"};  ///< the robot preset planned for (robot_preset())
   /// False when no plan exists by construction (a wall, a wide gap): every
   /// run on it must be refused, and the summary counts refusals, not successes.
   bool feasible{true};
-  std::vector<StartGoal> pairs;
+  std::vector<StartGoal> pairs;  ///< the start–goal pairs planned on it, at least one
 };
 
 /// A suite, read and checked; paths resolved.
 struct Suite {
-  std::string name;
-  std::string description;
-  std::string path;  ///< the manifest file ("" when parsed from text)
-  std::string text;  ///< the manifest as read
-  std::vector<TerrainCase> terrains;
-  std::vector<ScorerSpec> scorers;
-  std::vector<ComRule> com_rules{ComRule::kIncentre};
-  std::vector<std::uint64_t> seeds{1};
-  std::string grid{"nav144"};
-  double goal_tolerance_m{0.15};
+  std::string name;                   ///< the suite's name, in every row and output
+  std::string description;            ///< what the suite is for, as the manifest says
+  std::string path;                   ///< the manifest file ("" when parsed from text)
+  std::string text;                   ///< the manifest as read
+  std::vector<TerrainCase> terrains;  ///< in manifest order, which the run ids follow
+  std::vector<ScorerSpec> scorers;    ///< each run once per scorer
+  std::vector<ComRule> com_rules{ComRule::kIncentre};  ///< each run once per rule
+  std::vector<std::uint64_t> seeds{1};  ///< each run once per seed (PlanRequest::seed)
+  std::string grid{"nav144"};           ///< PlanRequest::grid, the action grid preset
+  double goal_tolerance_m{0.15};        ///< PlanRequest::goal_tolerance_m [m]
+  /// PlanRequest::max_steps, lower than the planner's 2000: the suites' walks
+  /// are a few metres.
   int max_steps{600};
-  double max_time_s{30.0};
-  int max_steps_without_progress{300};
+  double max_time_s{30.0};              ///< PlanRequest::max_time_s, per run [s]
+  int max_steps_without_progress{300};  ///< PlanRequest::max_steps_without_progress
   /// The planner's dead-end check (PlanRequest::lookahead_steps); 0 compares
   /// the scorers alone.
   int lookahead_steps{planners::kDefaultLookaheadSteps};
@@ -100,33 +104,41 @@ void check_run_count(const Suite& s);
 /// One run's identity and outcome: a row of runs.csv.
 struct RunRow {
   std::size_t run_id{0};  ///< position in the suite's full expansion
-  std::string suite, terrain, kind;
-  double difficulty{std::numeric_limits<double>::quiet_NaN()};
-  std::string robot;
-  bool feasible{true};  ///< the terrain's: false when every run must be refused
-  int pair{0};
-  StartGoal start_goal{};
-  std::string scorer;
-  ComRule com_rule{ComRule::kIncentre};
-  std::uint64_t seed{1};
-  planners::PlanStatus status{planners::PlanStatus::kInvalidRequest};
-  planners::FailureCause cause{planners::FailureCause::kInvalidRequest};
-  int steps{0};
-  planners::FootstepSearchKind search{planners::FootstepSearchKind::kLookahead};
+  std::string suite;      ///< the suite's name
+  std::string terrain;    ///< the terrain's name in the suite
+  std::string kind;       ///< the terrain's kind (TerrainCase::kind)
+  double difficulty{std::numeric_limits<double>::quiet_NaN()};  ///< NaN for real terrain
+  std::string robot;                                            ///< the robot preset
+  bool feasible{true};                   ///< the terrain's: false when every run must be refused
+  int pair{0};                           ///< the pair's index in the terrain's pairs
+  StartGoal start_goal{};                ///< that pair
+  std::string scorer;                    ///< the scorer's label
+  ComRule com_rule{ComRule::kIncentre};  ///< the run's COM rule
+  std::uint64_t seed{1};                 ///< the run's seed
+  planners::PlanStatus status{planners::PlanStatus::kInvalidRequest};     ///< PlanResult::status
+  planners::FailureCause cause{planners::FailureCause::kInvalidRequest};  ///< PlanResult::cause
+  int steps{0};                                                           ///< PlanResult::steps
+  planners::FootstepSearchKind search{
+      planners::FootstepSearchKind::kLookahead};  ///< the search used
   int expansions{0};  ///< nodes the search expanded (0 for the step loops)
+  /// The body's distance from the goal at the end [m]; NaN when the plan
+  /// walked nothing (a refusal).
   double distance_to_goal_m{std::numeric_limits<double>::quiet_NaN()};
   double body_path_m{0.0};  ///< length of OMPL's body path
   double walked_m{0.0};     ///< length of the COM track
-  double min_margin_m{std::numeric_limits<double>::quiet_NaN()};
-  double mean_margin_m{std::numeric_limits<double>::quiet_NaN()};
-  double time_total_s{0.0};      ///< timing: differs between runs
-  double time_per_step_ms{0.0};  ///< timing
+  double min_margin_m{
+      std::numeric_limits<double>::quiet_NaN()};  ///< smallest COM margin [m]; NaN: none
+  double mean_margin_m{
+      std::numeric_limits<double>::quiet_NaN()};  ///< mean COM margin [m]; NaN: none
+  double time_total_s{0.0};                       ///< timing: differs between runs
+  double time_per_step_ms{0.0};                   ///< timing
 };
 
 /// `--shard K/N`: this process runs the runs whose id ≡ K−1 (mod N).
 struct Shard {
   int index{1};  ///< 1 … count
-  int count{1};
+  int count{1};  ///< the number of shards; 1: one process runs everything
+  /// Whether this shard runs `run_id`.
   [[nodiscard]] bool contains(std::size_t run_id) const {
     return static_cast<int>(run_id % static_cast<std::size_t>(count)) == index - 1;
   }
@@ -140,10 +152,11 @@ struct Picture {
   std::string png;   ///< the PNG's bytes
 };
 
+/// How run_suite() runs: threads, shard, pictures, progress, stop and resume.
 struct BenchOptions {
-  int threads{1};
-  Shard shard{};
-  bool pictures{true};
+  int threads{1};       ///< runs planned at once; the rows do not depend on it
+  Shard shard{};        ///< which runs this process plans
+  bool pictures{true};  ///< draw the pictured_runs() that fall in this shard
   /// Called after each run (serialised): runs done (those in `done`
   /// included), runs in this shard.
   std::function<void(int, int)> progress{};
@@ -163,10 +176,11 @@ struct BenchOptions {
   std::vector<Picture> done_pictures{};
 };
 
+/// What run_suite() returns.
 struct BenchResult {
-  std::vector<RunRow> rows;  ///< in run-id order
-  std::vector<Picture> pictures;
-  double seconds{0.0};  ///< this call's wall time
+  std::vector<RunRow> rows;       ///< in run-id order
+  std::vector<Picture> pictures;  ///< in run order; empty without BenchOptions::pictures
+  double seconds{0.0};            ///< this call's wall time
   /// False when `stop` ended the run early: `rows` then holds the runs done.
   bool complete{true};
 };
