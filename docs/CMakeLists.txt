@@ -12,12 +12,6 @@ if(NOT DOXYGEN_FOUND)
                       "installs it), or configure with -DFOOTFALL_BUILD_REFERENCE=OFF")
 endif()
 
-# Headers not documented yet, left out of the reference until they are (the
-# second round of tracker issue 18, item 3). Empty this list, not the test.
-set(FOOTFALL_REFERENCE_PENDING
-    benchmarks/suite/include)
-list(TRANSFORM FOOTFALL_REFERENCE_PENDING PREPEND ${PROJECT_SOURCE_DIR}/)
-
 # Doxygen's lists are space-separated, each path quoted.
 function(footfall_doxygen_list out)
   set(items ${ARGN})
@@ -26,8 +20,8 @@ function(footfall_doxygen_list out)
   list(JOIN items " " joined)
   set(${out} "${joined}" PARENT_SCOPE)
 endfunction()
+# Every installed header folder: all of the public API is documented.
 footfall_doxygen_list(FOOTFALL_REFERENCE_INPUT ${FOOTFALL_PUBLIC_INCLUDE_DIRS})
-footfall_doxygen_list(FOOTFALL_REFERENCE_EXCLUDE ${FOOTFALL_REFERENCE_PENDING})
 
 # The reference the build makes and the install copies.
 set(FOOTFALL_REFERENCE_OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/reference)

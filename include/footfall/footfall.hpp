@@ -4,6 +4,47 @@
 /// A program that links one component includes that component's headers instead
 /// (footfall::planners: "footfall/planners/...", with footfall::core's).
 
+/// @mainpage footfall
+///
+/// footfall plans the footholds of a quadruped crawling over uneven terrain:
+/// a body path from start to goal, then one foot placement after another
+/// along it, each ranked by a scorer and kept only where the robot stays
+/// statically stable. This reference covers the installed C++ headers; the
+/// guides beside it (docs/*.md) say why things are as they are.
+///
+/// The components, each a CMake target of the package `footfall`:
+///
+/// - **footfall::core** (`footfall/model`, `footfall/stability`,
+///   `footfall/learning`): the robot and its legs (footfall::RobotModel,
+///   footfall::LegReach), the foothold grid (footfall::FootholdMap), support
+///   triangles and the COM rules, and the step model with its TD(0)-learned
+///   value (footfall::StepModel, footfall::train_td0()). The scorers that rank
+///   steps derive from footfall::Scorer; footfall::make_scorer() builds one by
+///   name.
+/// - **footfall::terrain** (`footfall/terrain`): occupancy octrees
+///   (footfall::terrain::Terrain) read from OctoMap files or built from
+///   height grids, generated test terrains (footfall::terrain::generate_heights()),
+///   and their sampling into a FootholdMap.
+/// - **footfall::planners** (`footfall/planners`): footfall::planners::FootstepPlanner
+///   answers a footfall::planners::PlanRequest with a footfall::planners::PlanResult,
+///   over the body feasibility map (footfall::planners::BodyFeasibilityMap) and
+///   an OMPL body path (footfall::planners::BodyPathPrior); plans are written
+///   as JSON, CSV and pictures.
+/// - **footfall::bench** (`footfall/bench`): benchmark suites
+///   (footfall::bench::load_suite()) run by footfall::bench::run_suite() into rows,
+///   summaries and plots.
+/// - **footfall::experiments** (`footfall/experiments`): the training and
+///   walking experiments behind the command line's presets
+///   (footfall::experiments::train_navigation(),
+///   footfall::experiments::run_terrain_walks()).
+///
+/// Errors are reported by throwing footfall::Error, whose message names the
+/// input and the field at fault; footfall::planners::FootstepPlanner::plan() never throws for a
+/// bad request. Units are SI and in brackets in the comments ([m], [rad],
+/// [s]); `_W` marks a quantity in the world frame.
+///
+/// A program that links footfall::footfall includes `footfall/footfall.hpp`.
+
 // footfall::core
 #include "footfall/error.hpp"
 #include "footfall/io/image.hpp"
