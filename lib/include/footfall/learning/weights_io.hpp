@@ -26,7 +26,7 @@ namespace footfall {
 /// Everything a weights file holds.
 struct WeightsFile {
   ValueFunction value;  ///< the learned weights, with their feature set and scaling
-  RobotModel robot{};   ///< the robot trained on; a planner using the value needs the same
+  RobotModel robot{};   ///< the robot the value was trained for
   ActionGrid grid{};    ///< the action grid trained on
   ComRule com_rule{ComRule::kIncentre};  ///< the COM rule trained with
   TrainOptions training{};               ///< the options of the run (its γ and target also score)

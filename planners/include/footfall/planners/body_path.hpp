@@ -55,7 +55,7 @@ struct BodyPathOptions {
 
 /// The outcome of a body-path query.
 struct BodyPath {
-  bool found{false};                    ///< a path from start to goal; `points` is empty otherwise
+  bool found{false};                    ///< a path from start to goal was found
   std::string message;                  ///< how it was found (planner, iterations) or why not
   std::vector<Eigen::Vector2d> points;  ///< start … goal, simplified
   /// The SE(2) path (x, y [m], yaw [rad]) behind `points`, where planned in

@@ -22,7 +22,8 @@ class FootstepPlanner {
  public:
   /// The body path over the body feasibility map, then the footsteps along
   /// it; PlanResult::status says how it ended and PlanResult::message why.
-  /// The same request (seed included) gives the same plan.
+  /// With the default RRT-Connect body path, the same request (seed
+  /// included) gives the same plan unless a time budget runs out.
   [[nodiscard]] PlanResult plan(const PlanRequest& request) const;
 };
 

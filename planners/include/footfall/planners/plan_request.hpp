@@ -105,8 +105,8 @@ struct PlanRequest {
   FootstepSearchKind search{kDefaultFootstepSearch};
   /// The kAstar search's windows and budgets (its time is also bounded by max_time_s).
   RecedingOptions astar{};
-  /// Seeds the body path's sampler and the step loop's random draws: the
-  /// same request and seed give the same plan.
+  /// Seeds the body path's sampler and the step loop's random draws (see
+  /// FootstepPlanner::plan() on reproducibility).
   std::uint64_t seed{1};
   BodyPathOptions body_path{};  ///< the OMPL body path's planner and budgets
   /// Where the body can stand: built once per request over the start–goal

@@ -64,9 +64,11 @@ class Terrain {
  public:
   Terrain();
   ~Terrain();
-  /// Takes the other's octree; the moved-from Terrain is left empty.
+  /// Takes the other's octree; the moved-from Terrain holds none (destroy or
+  /// assign it only).
   Terrain(Terrain&&) noexcept;
-  /// Takes the other's octree; the moved-from Terrain is left empty.
+  /// Takes the other's octree; the moved-from Terrain holds none (destroy or
+  /// assign it only).
   Terrain& operator=(Terrain&&) noexcept;
   Terrain(const Terrain&) = delete;
   Terrain& operator=(const Terrain&) = delete;

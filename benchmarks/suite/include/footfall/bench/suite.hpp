@@ -65,9 +65,7 @@ struct Suite {
   std::vector<std::uint64_t> seeds{1};  ///< each run once per seed (PlanRequest::seed)
   std::string grid{"nav144"};           ///< PlanRequest::grid, the action grid preset
   double goal_tolerance_m{0.15};        ///< PlanRequest::goal_tolerance_m [m]
-  /// PlanRequest::max_steps, lower than the planner's 2000: the suites' walks
-  /// are a few metres.
-  int max_steps{600};
+  int max_steps{600};                   ///< PlanRequest::max_steps, per run
   double max_time_s{30.0};              ///< PlanRequest::max_time_s, per run [s]
   int max_steps_without_progress{300};  ///< PlanRequest::max_steps_without_progress
   /// The planner's dead-end check (PlanRequest::lookahead_steps); 0 compares
