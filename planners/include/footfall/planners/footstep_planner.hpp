@@ -20,6 +20,10 @@ namespace footfall::planners {
 /// request; it returns kInvalidRequest with a message.
 class FootstepPlanner {
  public:
+  /// The body path over the body feasibility map, then the footsteps along
+  /// it; PlanResult::status says how it ended and PlanResult::message why.
+  /// With the default RRT-Connect body path, the same request (seed
+  /// included) gives the same plan unless a time budget runs out.
   [[nodiscard]] PlanResult plan(const PlanRequest& request) const;
 };
 
