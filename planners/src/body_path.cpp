@@ -25,7 +25,10 @@
 #include <cstdlib>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <sstream>
+#include <string>
+#include <string_view>
 
 #include "footfall/error.hpp"
 #include "footfall/model/rng.hpp"
@@ -529,6 +532,43 @@ void sample_path(const ForwardSpace& space, const std::vector<ob::State*>& verti
   for (const Eigen::Vector3d& p : out.poses) out.points.push_back(p.head<2>());
 }
 
+/// Runs the options' planner on `pdef` within their iteration and time
+/// budgets (the time counted from `t0`; an optimizing planner gets
+/// optimize_time_s of it). Empty on an exact solution, else why not, naming
+/// `what` was sought; `iterations` is set either way.
+std::optional<std::string> solve_within_budget(const BodyPathOptions& options,
+                                               const ob::SpaceInformationPtr& si,
+                                               const ob::ProblemDefinitionPtr& pdef, double range,
+                                               std::chrono::steady_clock::time_point t0,
+                                               int& iterations_out, std::string_view what) {
+  const bool optimizing = options.planner != BodyPathPlanner::kRrtConnect;
+  const ob::PlannerPtr planner = make_planner(options.planner, si, range);
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+  // PRM* checks the condition from its roadmap thread too: atomics.
+  std::atomic<int> iterations{0};
+  std::atomic<bool> timed_out{false};
+  const double budget_s =
+      optimizing ? std::min(options.optimize_time_s, options.max_time_s) : options.max_time_s;
+  const ob::PlannerTerminationCondition ptc([&] {
+    const int n = ++iterations;
+    if (n > options.max_iterations) return true;
+    // RRT-Connect's checks are cheap and many: the clock is read every 64th.
+    if (!optimizing && (n & 63) != 0) return false;
+    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > budget_s) {
+      timed_out = true;
+      return true;
+    }
+    return false;
+  });
+  const ob::PlannerStatus status = planner->solve(ptc);
+  iterations_out = iterations.load();
+  if (status == ob::PlannerStatus::EXACT_SOLUTION) return std::nullopt;
+  const std::string sought = "OMPL found no " + std::string(what);
+  return timed_out ? sought + " within the time budget"
+                   : sought + " within " + std::to_string(options.max_iterations) + " iterations";
+}
+
 }  // namespace
 
 void BodyPathOptions::validate() const {
@@ -662,30 +702,10 @@ BodyPath BodyPathPrior::plan(const BodyFeasibilityMap& map, const Eigen::Vector3
   auto objective = std::make_shared<FeasibilityObjective>(si, map, w, step);
   pdef->setOptimizationObjective(objective);
   const double extent = std::max(g.max_W().x() - g.origin_W.x(), g.max_W().y() - g.origin_W.y());
-  const ob::PlannerPtr planner =
-      make_planner(options_.planner, si, std::max(4.0 * g.cell_m, 0.05 * extent));
-  planner->setProblemDefinition(pdef);
-  planner->setup();
-  std::atomic<int> iterations{0};
-  std::atomic<bool> timed_out{false};
-  const double budget_s =
-      optimizing ? std::min(options_.optimize_time_s, options_.max_time_s) : options_.max_time_s;
-  const ob::PlannerTerminationCondition ptc([&] {
-    const int n = ++iterations;
-    if (n > options_.max_iterations) return true;
-    if (!optimizing && (n & 63) != 0) return false;
-    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > budget_s) {
-      timed_out = true;
-      return true;
-    }
-    return false;
-  });
-  const ob::PlannerStatus status = planner->solve(ptc);
-  out.iterations = iterations.load();
-  if (status != ob::PlannerStatus::EXACT_SOLUTION)
-    return done(false, timed_out ? "OMPL found no SE(2) body path within the time budget"
-                                 : "OMPL found no SE(2) body path within " +
-                                       std::to_string(options_.max_iterations) + " iterations");
+  if (std::optional<std::string> why =
+          solve_within_budget(options_, si, pdef, std::max(4.0 * g.cell_m, 0.05 * extent), t0,
+                              out.iterations, "SE(2) body path"))
+    return done(false, std::move(*why));
   // Deterministic shortcutting (OMPL's PathSimplifier draws from its own
   // RNG): from each kept vertex, the farthest later vertex one valid motion
   // reaches at no higher objective than the path between them.
@@ -789,32 +809,10 @@ BodyPath BodyPathPrior::plan(const TraversabilityGrid& grid, const Eigen::Vector
   } else {
     pdef->setStartAndGoalStates(s, e);
   }
-  const ob::PlannerPtr planner =
-      make_planner(options_.planner, si, std::max(4.0 * g.cell_m, 0.05 * extent));
-  planner->setProblemDefinition(pdef);
-  planner->setup();
-  // PRM* checks the condition from its roadmap thread too: atomics.
-  std::atomic<int> iterations{0};
-  std::atomic<bool> timed_out{false};
-  const double budget_s =
-      optimizing ? std::min(options_.optimize_time_s, options_.max_time_s) : options_.max_time_s;
-  const ob::PlannerTerminationCondition ptc([&] {
-    const int n = ++iterations;
-    if (n > options_.max_iterations) return true;
-    // RRT-Connect's checks are cheap and many: the clock is read every 64th.
-    if (!optimizing && (n & 63) != 0) return false;
-    if (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > budget_s) {
-      timed_out = true;
-      return true;
-    }
-    return false;
-  });
-  const ob::PlannerStatus status = planner->solve(ptc);
-  out.iterations = iterations.load();
-  if (status != ob::PlannerStatus::EXACT_SOLUTION)
-    return done(false, timed_out ? "OMPL found no body path within the time budget"
-                                 : "OMPL found no body path within " +
-                                       std::to_string(options_.max_iterations) + " iterations");
+  if (std::optional<std::string> why =
+          solve_within_budget(options_, si, pdef, std::max(4.0 * g.cell_m, 0.05 * extent), t0,
+                              out.iterations, "body path"))
+    return done(false, std::move(*why));
   auto* path = pdef->getSolutionPath()->as<og::PathGeometric>();
   std::vector<Eigen::Vector2d> pts;
   for (const ob::State* st : path->getStates()) {
